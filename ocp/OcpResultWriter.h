@@ -14,7 +14,9 @@ namespace ompl_formation
         /** \brief Writes a solve's results into a directory: phase_K.csv (collocation points of phase
             K, 1-based), trajectory.json (all phases, a fine resampling between nodes, the guess and
             the geometry, for scripts/plot_ocp.py) and summary.json (problem, solved, cost,
-            solve_time_s, iterations, phase_durations, max_constraint_violation and per-round details).
+            solve_time_s, iterations, phase_durations, max_constraint_violation, cost_lower_bound
+            (MinimumTimeBound), multi_start (seed, starts, each start's outcome, the kept one) and
+            per-round details).
 
             Every file is written under a temporary name and renamed once complete, summary.json
             last, so a directory never holds a partial file that looks whole. */

@@ -4,6 +4,7 @@
 #include "ompl_formation/ocp/MultiPhaseProblem.h"
 #include "ompl_formation/ocp/OcpSolver.h"
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,8 @@ namespace ompl_formation
             std::vector<SeedResult> seedResults;
             /** \brief The problem. */
             MultiPhaseProblem problem;
+            /** \brief The vehicle's speed bound V_max (L/s, Eq. 4.41; infinity when the file sets none). */
+            double speedMax{std::numeric_limits<double>::infinity()};
             /** \brief Solver settings (defaults unless the file has a solver section). */
             OcpSolver::Options solver;
             /** \brief Discs for plots. */

@@ -5,6 +5,7 @@
 #include "ompl_formation/ocp/PathConstraintCheck.h"
 #include "ompl_formation/ocp/PhaseTrajectory.h"
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <utility>
@@ -20,13 +21,38 @@ namespace ompl_formation
             interval (the first Options::bisectionRounds rounds) or backs its three points off the
             violated bound by the violation found (later rounds), and re-solves from the previous
             solution. Back-off converges in few rounds where bisection alone would not: at input
-            switches inside an interval the cubic state interpolant bulges past a bound by O(h^2). */
+            switches inside an interval the cubic state interpolant bulges past a bound by O(h^2).
+
+            Multi-start (Options::MultiStart, default one start): start 0 solves from the problem's own
+            guess, starts 1..N-1 from guesses perturbed by a seeded GuessPerturbation; the solved start
+            of lowest cost is kept (ties, within a relative 1e-9, go to the earlier start; if none is
+            solved, start 0). */
         class OcpSolver
         {
           public:
+            /** \brief Multi-start settings (problem files: solver.multi_start; formation-ocp --starts,
+                --seed). See GuessPerturbation for the law of the perturbation. */
+            struct MultiStart
+            {
+                /** \brief Number of solves N >= 1 (default 1: the problem's guess only, no draw). */
+                int starts{1};
+                /** \brief Seed of the std::mt19937_64 the perturbations draw from (default 1). */
+                std::uint64_t seed{1};
+                /** \brief Standard deviation of each coordinate's offset of a moved guess waypoint (L;
+                    default 3: the size of the seed's obstacle and sensing radii, 2-5 L, so that a start
+                    can take the other side of an obstacle; 1 L changed no file's optimum, 6 L made some
+                    starts fail). */
+                double positionSigma{3.0};
+                /** \brief Standard deviation of the log of each guessed duration's factor (default 0.3:
+                    factors mostly within 0.55-1.8). */
+                double durationSigma{0.3};
+            };
+
             /** \brief Solver settings; the defaults are the ones the seed problems are run with. */
             struct Options
             {
+                /** \brief Multi-start (default: one start). */
+                MultiStart multiStart;
                 /** \brief Ipopt tol and constr_viol_tol (default 1e-8). */
                 double tolerance{1e-8};
                 /** \brief Ipopt max_iter per solve (default 500). */
@@ -92,7 +118,27 @@ namespace ompl_formation
                 double seconds{0.0};
             };
 
-            /** \brief Outcome of solve(). */
+            /** \brief Outcome of one start of the multi-start. */
+            struct Start
+            {
+                /** \brief As Result::solved, for this start. */
+                bool solved{false};
+                /** \brief As Result::converged, for this start. */
+                bool converged{false};
+                /** \brief Cost of this start's last round (s for minimum time). */
+                double cost{0.0};
+                /** \brief Ipopt iterations of this start, all rounds. */
+                int iterations{0};
+                /** \brief Rounds of this start. */
+                int rounds{0};
+                /** \brief Wall and processor time of this start (s). */
+                double seconds{0.0}, cpuSeconds{0.0};
+                /** \brief Largest violation of this start's last round (units of g). */
+                double maxViolation{0.0};
+            };
+
+            /** \brief Outcome of solve(): the kept start's solution; times and iterations are totals
+                over all starts. */
             struct Result
             {
                 /** \brief Ipopt converged (Solve_Succeeded or Solved_To_Acceptable_Level) and every path
@@ -102,20 +148,26 @@ namespace ompl_formation
                 bool converged{false};
                 /** \brief Cost of the last round's solution (s for minimum time). */
                 double cost{0.0};
-                /** \brief Total wall time, transcription and checks included (s). */
+                /** \brief Total wall time of all starts, transcription and checks included (s). */
                 double seconds{0.0};
                 /** \brief Processor time of the process over the same span (s; std::clock, so it is
                     comparable to seconds on a loaded machine only while the solve is single-threaded). */
                 double cpuSeconds{0.0};
-                /** \brief Ipopt iterations summed over rounds. */
+                /** \brief Ipopt iterations summed over rounds and starts. */
                 int iterations{0};
                 /** \brief Largest violation of the last round: max of the NLP rows at the points and the
                     between-node check. */
                 double maxViolation{0.0};
                 /** \brief Per-phase trajectories of the last round. */
                 std::vector<PhaseTrajectory> trajectories;
-                /** \brief Every round, in order. */
+                /** \brief Every round of the kept start, in order. */
                 std::vector<Round> rounds;
+                /** \brief The phases' guesses the kept start began from. */
+                std::vector<PhaseGuess> guesses;
+                /** \brief Every start, in order (one entry per Options::MultiStart::starts). */
+                std::vector<Start> starts;
+                /** \brief Index of the kept start in starts. */
+                std::size_t kept{0};
             };
 
             /** \brief Solver with default Options. */
@@ -126,13 +178,17 @@ namespace ompl_formation
             /** \brief Called with one line of progress per round (default: none). */
             void setProgress(std::function<void(const std::string &)> progress);
 
-            /** \brief Solves \a problem from the phases' guesses and node counts; deterministic. */
+            /** \brief Solves \a problem from the phases' guesses and node counts (and, with several
+                starts, from perturbed guesses); deterministic for given Options (seed included). */
             Result solve(const MultiPhaseProblem &problem) const;
 
             /** \brief The settings. */
             const Options &options() const { return options_; }
 
           private:
+            // One start: solve and refinement rounds from \a problem's guesses; progress lines get \a prefix.
+            Result solveFrom(const MultiPhaseProblem &problem, const std::string &prefix) const;
+
             Options options_;
             std::function<void(const std::string &)> progress_;
         };

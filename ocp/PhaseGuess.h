@@ -35,11 +35,17 @@ namespace ompl_formation
             bool empty() const { return tau_.empty(); }
             /** \brief Interpolated z at \a tau, or zeros of size \a size when empty. */
             Eigen::VectorXd at(double tau, int size) const;
+            /** \brief The same samples (and path) with duration \a duration in s (> 0). */
+            PhaseGuess withDuration(double duration) const;
+            /** \brief The polyline (one row per waypoint, L) of a guess made by fromPath(); empty (0 rows)
+                for a guess made from samples. GuessPerturbation moves its points. */
+            const Eigen::MatrixXd &path() const { return path_; }
 
           private:
             double duration_{1.0};
             std::vector<double> tau_;
             Eigen::MatrixXd z_;
+            Eigen::MatrixXd path_;
         };
     }  // namespace ocp
 }  // namespace ompl_formation

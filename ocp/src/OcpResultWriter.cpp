@@ -1,5 +1,6 @@
 #include "ompl_formation/ocp/OcpResultWriter.h"
 
+#include "ompl_formation/ocp/MinimumTimeBound.h"
 #include "ompl_formation/spaces/AtomicFile.h"
 #include "ompl_formation/spaces/JsonWriter.h"
 
@@ -146,9 +147,11 @@ namespace ompl_formation
                     std::vector<double> guessTaus;
                     for (int i = 0; i < phase.nodes(); ++i)
                         guessTaus.push_back(static_cast<double>(i) / (phase.nodes() - 1));
-                    writeSamples(json, "guess", guessTaus, guessStart, phase.guess().duration(),
-                                 [&](double tau) { return phase.guess().at(tau, phase.pointSize()); });
-                    guessStart += phase.guess().duration();
+                    // The guess the kept start began from (perturbed when a later start was kept).
+                    const PhaseGuess &guess = k < r.guesses.size() ? r.guesses[k] : phase.guess();
+                    writeSamples(json, "guess", guessTaus, guessStart, guess.duration(),
+                                 [&](double tau) { return guess.at(tau, phase.pointSize()); });
+                    guessStart += guess.duration();
                     json.endObject();
                 }
                 json.endArray();
@@ -156,7 +159,8 @@ namespace ompl_formation
                 out << "\n";
             }
 
-            Eigen::VectorXd asVector(const std::vector<int> &values)
+            template <typename T>
+            Eigen::VectorXd asVector(const std::vector<T> &values)
             {
                 Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
                 for (std::size_t i = 0; i < values.size(); ++i)
@@ -177,6 +181,42 @@ namespace ompl_formation
                     durations[static_cast<Eigen::Index>(k)] = r.trajectories[k].duration();
                 json.field("phase_durations", durations);
                 json.field("max_constraint_violation", r.maxViolation);
+                const MinimumTimeBound bound(s);
+                if (bound.applicable())
+                {
+                    json.field("cost_lower_bound", bound.cost());
+                    json.field("phase_duration_lower_bounds", asVector(bound.phaseDurations()));
+                }
+                else
+                {
+                    json.null("cost_lower_bound");
+                    json.field("cost_lower_bound_reason", bound.reason());
+                }
+                const OcpSolver::MultiStart &multi = s.solver.multiStart;
+                json.beginObject("multi_start");
+                json.field("starts", static_cast<int>(r.starts.size()));
+                json.field("seed", static_cast<unsigned long>(multi.seed));
+                json.field("position_sigma", multi.positionSigma);
+                json.field("duration_sigma", multi.durationSigma);
+                json.field("kept", static_cast<unsigned long>(r.kept));
+                json.beginArray("runs");
+                for (std::size_t k = 0; k < r.starts.size(); ++k)
+                {
+                    const OcpSolver::Start &start = r.starts[k];
+                    json.beginObject();
+                    json.field("start", static_cast<unsigned long>(k));
+                    json.field("solved", start.solved);
+                    json.field("converged", start.converged);
+                    json.field("cost", start.cost);
+                    json.field("iterations", start.iterations);
+                    json.field("rounds", start.rounds);
+                    json.field("seconds", start.seconds);
+                    json.field("cpu_seconds", start.cpuSeconds);
+                    json.field("max_constraint_violation", start.maxViolation);
+                    json.endObject();
+                }
+                json.endArray();
+                json.endObject();
                 const OcpSolver::Round &last = r.rounds.back();
                 json.field("between_node_violation", last.between.violation);
                 json.field("worst_constraint", last.between.constraint);

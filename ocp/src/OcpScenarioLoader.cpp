@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <limits>
 
@@ -32,15 +33,22 @@ namespace ompl_formation
                 return r.has(key) ? r.number(key, lo, hi, expected) : fallback;
             }
 
-            int integer(const YamlReader &r, const std::string &key, int fallback, int lo)
+            long long integer(const YamlReader &r, const std::string &key, long long fallback, long long lo,
+                              long long hi, const std::string &expected)
             {
                 if (!r.has(key))
                     return fallback;
                 const YAML::Node n = r.node()[key];
-                long v = 0;
-                if (!n.IsScalar() || !YAML::convert<long>::decode(n, v) || v < lo || v > 100000000L)
-                    r.fail(key, "expected an integer >= " + std::to_string(lo));
-                return static_cast<int>(v);
+                long long v = 0;
+                if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v) || v < lo || v > hi)
+                    r.fail(key, "expected " + expected);
+                return v;
+            }
+
+            int integer(const YamlReader &r, const std::string &key, int fallback, int lo)
+            {
+                return static_cast<int>(
+                    integer(r, key, fallback, lo, 100000000LL, "an integer >= " + std::to_string(lo)));
             }
 
             std::string text(const YamlReader &r, const std::string &key, const std::string &fallback)
@@ -176,6 +184,7 @@ namespace ompl_formation
             const double speedMax =
                 number(vehicle, "speed_max", inf, std::max(speedMin, tiny), inf, "> 0 and >= speed_min");
             const double inputMax = number(vehicle, "input_max", inf, tiny, inf, "> 0");
+            s.speedMax = speedMax;
             const auto dynamics = std::make_shared<DoubleIntegrator>(2);
 
             const auto endpoint = [&](const char *key, Eigen::VectorXd &lo, Eigen::VectorXd &hi)
@@ -289,8 +298,20 @@ namespace ompl_formation
                 const YamlReader so = r.child("solver");
                 so.allowOnly({"tolerance", "max_iterations", "check_subsamples", "check_tolerance",
                               "max_refinements", "bisection_rounds", "back_off_factor", "back_off_tolerances",
-                              "mu_strategy", "ipopt", "initial_margin", "hessian"});
+                              "mu_strategy", "ipopt", "initial_margin", "hessian", "multi_start"});
                 OcpSolver::Options &o = s.solver;
+                if (so.has("multi_start"))
+                {
+                    const YamlReader m = so.child("multi_start");
+                    m.allowOnly({"starts", "seed", "position_sigma", "duration_sigma"});
+                    OcpSolver::MultiStart &ms = o.multiStart;
+                    ms.starts = integer(m, "starts", ms.starts, 1);
+                    ms.seed = static_cast<std::uint64_t>(integer(m, "seed", static_cast<long long>(ms.seed),
+                                                                 0, std::numeric_limits<long long>::max(),
+                                                                 "an integer >= 0"));
+                    ms.positionSigma = number(m, "position_sigma", ms.positionSigma, 0.0, inf, ">= 0");
+                    ms.durationSigma = number(m, "duration_sigma", ms.durationSigma, 0.0, inf, ">= 0");
+                }
                 o.tolerance = number(so, "tolerance", o.tolerance, tiny, 1.0, "in (0, 1]");
                 o.maxIterations = integer(so, "max_iterations", o.maxIterations, 1);
                 o.checkSubsamples = integer(so, "check_subsamples", o.checkSubsamples, 1);

@@ -1,12 +1,14 @@
 #include "ompl_formation/ocp/OcpSolver.h"
 
 #include "IpoptNlp.h"
+#include "ompl_formation/ocp/GuessPerturbation.h"
 #include "ompl_formation/ocp/HermiteSimpsonTranscription.h"
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -134,6 +136,52 @@ namespace ompl_formation
             const Clock::time_point start = Clock::now();
             const std::clock_t cpuStart = std::clock();
             problem.validate();
+            const MultiStart &multi = options_.multiStart;
+            if (multi.starts < 1)
+                throw std::invalid_argument("OcpSolver: multi-start needs at least one start");
+            // Costs this close count as equal: starts that reach the same optimum differ by round-off
+            // only, and the earlier one is kept.
+            const double tie = 1e-9;
+            GuessPerturbation perturbation(multi.seed, multi.positionSigma, multi.durationSigma);
+            Result best;
+            std::vector<Start> starts;
+            int iterations = 0;
+            for (int k = 0; k < multi.starts; ++k)
+            {
+                const std::string prefix = multi.starts > 1 ? "start " + std::to_string(k) + ", " : "";
+                Result r =
+                    k == 0 ? solveFrom(problem, prefix) : solveFrom(perturbation.next(problem), prefix);
+                starts.push_back({r.solved, r.converged, r.cost, r.iterations,
+                                  static_cast<int>(r.rounds.size()), r.seconds, r.cpuSeconds,
+                                  r.maxViolation});
+                iterations += r.iterations;
+                if (k == 0 || (r.solved && (!best.solved ||
+                                            r.cost < best.cost - tie * std::max(1.0, std::abs(best.cost)))))
+                {
+                    best = std::move(r);
+                    best.kept = static_cast<std::size_t>(k);
+                }
+            }
+            if (progress_ && multi.starts > 1)
+            {
+                char buffer[160];
+                std::snprintf(
+                    buffer, sizeof buffer, "multi-start (seed %llu): kept start %zu of %d, cost %.6f",
+                    static_cast<unsigned long long>(multi.seed), best.kept, multi.starts, best.cost);
+                progress_(buffer);
+            }
+            best.starts = std::move(starts);
+            best.iterations = iterations;
+            best.seconds = secondsSince(start);
+            best.cpuSeconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
+            return best;
+        }
+
+        OcpSolver::Result OcpSolver::solveFrom(const MultiPhaseProblem &problem,
+                                               const std::string &prefix) const
+        {
+            const Clock::time_point start = Clock::now();
+            const std::clock_t cpuStart = std::clock();
             const auto &phases = problem.phases();
 
             std::vector<std::vector<double>> meshes;
@@ -171,6 +219,8 @@ namespace ompl_formation
             initialMargins();
 
             Result result;
+            for (const Phase &p : phases)
+                result.guesses.push_back(p.guess());
             IpoptNlp::Point warm;  // previous primal-dual solution when the NLP's shape is unchanged
             for (int round = 0;; ++round)
             {
@@ -247,7 +297,7 @@ namespace ompl_formation
                 result.rounds.push_back(r);
                 result.trajectories = trajectories;
                 if (progress_)
-                    progress_(describe(r, static_cast<std::size_t>(round)));
+                    progress_(prefix + describe(r, static_cast<std::size_t>(round)));
                 if (!result.converged || result.solved || round >= options_.maxRefinements)
                     break;
 

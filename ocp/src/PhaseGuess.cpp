@@ -35,7 +35,9 @@ namespace ompl_formation
             if (count == 1 || length <= 0.0)
             {
                 z.row(0).head(d) = waypoints.row(0);
-                return PhaseGuess(duration, {0.0}, z.topRows(1));
+                PhaseGuess guess(duration, {0.0}, z.topRows(1));
+                guess.path_ = waypoints;
+                return guess;
             }
             Eigen::Index row = 0;
             for (Eigen::Index i = 0; i + 1 < count; ++i)
@@ -52,7 +54,16 @@ namespace ompl_formation
                     ++row;
                 }
             }
-            return PhaseGuess(duration, std::move(tau), z.topRows(row));
+            PhaseGuess guess(duration, std::move(tau), z.topRows(row));
+            guess.path_ = waypoints;
+            return guess;
+        }
+
+        PhaseGuess PhaseGuess::withDuration(double duration) const
+        {
+            PhaseGuess guess(duration, tau_, z_);
+            guess.path_ = path_;
+            return guess;
         }
 
         Eigen::VectorXd PhaseGuess::at(double tau, int size) const

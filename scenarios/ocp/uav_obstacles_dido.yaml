@@ -14,9 +14,11 @@ obstacles:                                                   # Eq. A.10
 phases:
   - name: flight
     nodes: 41
-    # Below obstacle 2, then a left turn onto the goal heading (-x): the cheaper of the
-    # homotopies tried (docs/ocp.md); the guess fixes which side of each obstacle is taken.
-    guess: {path: [[0, 0], [12, 2.5], [25, 0.5], [31.7, 6], [31.7, 9], [30, 10]]}
+    # Above obstacle 1, above obstacle 2, then a left turn onto the goal heading (-x). The guess fixes which
+    # side of each obstacle is taken; this homotopy was found by the seeded multi-start
+    # (solver.multi_start, 8 starts, seed 1, position_sigma 3) and is cheaper than the one below
+    # obstacle 2 this file used before (35.396 s), docs/ocp.md.
+    guess: {path: [[0, 0], [12, 3.3], [25, 7.2], [31, 6.6], [31.7, 9], [30, 10]]}
 # Between-node safety up front (docs/ocp.md, Results): 2e-3 in ||v||^2 (0.09% of V_max^2) off both speed
 # bounds at every point; without it 4-7 refinement rounds were needed.
 solver: {initial_margin: {speed: 0.002}}

@@ -1,19 +1,42 @@
-# ctest driver for formation-ocp: cmake -DAPP=... -DFILE=... -DOUT=... -DEXPECT=code -P RunApp.cmake
-# Checks the exit code and, for a solved run, that summary.json holds the documented keys; for a bad
-# file, that nothing was written.
+# ctest driver for formation-ocp: cmake -DAPP=... -DFILE=... -DOUT=... -DEXPECT=code [-DSTARTS=n
+# -DSEED=s] -P RunApp.cmake (STARTS/SEED "-" or unset: not passed).
+# Checks the exit code and, for a solved run, that summary.json holds the documented keys, that the
+# lower bound does not exceed the cost and that --starts/--seed are recorded; for a bad file, that
+# nothing was written.
 file(REMOVE_RECURSE "${OUT}")
-execute_process(COMMAND "${APP}" "${FILE}" --out "${OUT}" RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(args "")
+if(DEFINED STARTS AND NOT STARTS STREQUAL "-")
+  list(APPEND args --starts ${STARTS} --seed ${SEED})
+endif()
+execute_process(COMMAND "${APP}" "${FILE}" --out "${OUT}" ${args} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT code EQUAL EXPECT)
   message(FATAL_ERROR "exit code ${code}, expected ${EXPECT}\n${out}\n${err}")
 endif()
 if(EXPECT EQUAL 0)
   file(READ "${OUT}/summary.json" summary)
-  foreach(key problem solved cost solve_time_s iterations phase_durations max_constraint_violation)
+  foreach(key problem solved cost solve_time_s iterations phase_durations max_constraint_violation
+              cost_lower_bound multi_start)
     string(JSON value ERROR_VARIABLE missing GET "${summary}" ${key})
     if(missing)
       message(FATAL_ERROR "summary.json lacks '${key}'")
     endif()
   endforeach()
+  string(JSON cost GET "${summary}" cost)
+  string(JSON bound GET "${summary}" cost_lower_bound)
+  if(bound GREATER cost)
+    message(FATAL_ERROR "cost_lower_bound ${bound} > cost ${cost}")
+  endif()
+  string(JSON runs LENGTH "${summary}" multi_start runs)
+  string(JSON starts GET "${summary}" multi_start starts)
+  if(NOT runs EQUAL starts)
+    message(FATAL_ERROR "multi_start: ${runs} runs for ${starts} starts")
+  endif()
+  if(DEFINED STARTS AND NOT STARTS STREQUAL "-")
+    string(JSON seed GET "${summary}" multi_start seed)
+    if(NOT starts EQUAL STARTS OR NOT seed EQUAL SEED)
+      message(FATAL_ERROR "multi_start records starts ${starts}, seed ${seed}; expected ${STARTS}, ${SEED}")
+    endif()
+  endif()
   foreach(f phase_1.csv trajectory.json)
     if(NOT EXISTS "${OUT}/${f}")
       message(FATAL_ERROR "${f} not written")

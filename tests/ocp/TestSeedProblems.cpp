@@ -2,6 +2,7 @@
 // the seed's reported costs (Tables 4.1-4.2, appendix A) or bounds derived by hand.
 #include <catch2/catch.hpp>
 
+#include "ompl_formation/ocp/MinimumTimeBound.h"
 #include "ompl_formation/ocp/OcpScenarioLoader.h"
 #include "ompl_formation/ocp/OcpSolver.h"
 #include "ompl_formation/ocp/PathConstraintCheck.h"
@@ -32,6 +33,10 @@ namespace
         // Independent re-check on a finer resampling (100 per interval) than the solver's (20).
         const PathConstraintCheck fine(s.scenario.problem, s.result.trajectories, 100);
         CHECK(fine.worst().violation <= 10 * s.scenario.solver.checkTolerance);
+        // The heading-free lower bound holds (docs/ocp.md).
+        const MinimumTimeBound bound(s.scenario);
+        REQUIRE(bound.applicable());
+        CHECK(bound.cost() <= s.result.cost);
         return s;
     }
 
@@ -52,6 +57,8 @@ TEST_CASE("appendix A, DIDO's obstacles: no worse than DIDO's 35.5 s", "[ocp][se
     CHECK(s.result.cost <= bestSeedCost(s.scenario));
     // Hand bound: at most 1.1 L/s over at least the straight distance sqrt(30^2 + 10^2).
     CHECK(s.result.cost >= std::sqrt(1000.0) / 1.1);
+    // The homotopy above both obstacles (found by the multi-start, docs/ocp.md), not 35.396 below.
+    CHECK(s.result.cost == Approx(33.954).epsilon(5e-4));
 }
 
 TEST_CASE("appendix A, NTG's obstacles: no worse than NTG's 36.45 s", "[ocp][seed]")
@@ -60,6 +67,8 @@ TEST_CASE("appendix A, NTG's obstacles: no worse than NTG's 36.45 s", "[ocp][see
     REQUIRE(s.result.solved);
     CHECK(s.result.cost <= bestSeedCost(s.scenario));
     CHECK(s.result.cost >= std::sqrt(1000.0) / 1.1);
+    // Below obstacle 1 and above obstacle 2 (multi-start, docs/ocp.md), not 35.192 below both.
+    CHECK(s.result.cost == Approx(34.419).epsilon(5e-4));
 }
 
 TEST_CASE("sensor problem: three phases, at least 9 s within 5 of (20, -2)", "[ocp][seed]")
@@ -74,6 +83,17 @@ TEST_CASE("sensor problem: three phases, at least 9 s within 5 of (20, -2)", "[o
     CHECK(s.result.trajectories[0].duration() >= reach - 1e-6);
     CHECK(s.result.cost >= reach + 9.0 + leave - 1e-6);
     // The seed's 33.8 s (DIDO) is not reached: see docs/ocp.md, "Results".
+}
+
+TEST_CASE("sensor problem, the text's goal (10, 30): solves, above the bound that exceeds the seed's cost",
+          "[ocp][seed]")
+{
+    const Solved s = solve("sensor_text_goal");
+    REQUIRE(s.result.solved);
+    REQUIRE(s.result.trajectories.size() == 3);
+    CHECK(s.result.trajectories[1].duration() >= 9.0 - 1e-8);
+    // Within 2% of the heading-free bound (48.66 s): the end heading costs a little more than 0.8 s.
+    CHECK(s.result.cost <= 1.02 * MinimumTimeBound(s.scenario).cost());
 }
 
 TEST_CASE("weighted shortest path, both weightings: within 1.5% of Table 4.2", "[ocp][seed]")
