@@ -34,7 +34,8 @@ namespace
 {
     struct Options
     {
-        std::string scenario, planner{"connectorrrt"}, out{"out"}, smoother{"ipopt"}, cost{"l1"};
+        std::string scenario, planner{"connectorrrt"}, out{"out"}, smoother{"ipopt"}, cost{"l1"},
+            decomposition;
         std::optional<double> timeLimit, range;
         std::optional<unsigned long> seed;
         std::vector<std::string> params;
@@ -73,6 +74,9 @@ namespace
             "ipopt|slp|none: smooth the plan into a trajectory (formations; none writes the plan's own)");
         add("cost", po::value(&o.cost)->default_value(o.cost),
             "l1|quadratic: the smoother's cost (Eqs. 2.30, 2.35)");
+        add("decomposition", po::value(&o.decomposition),
+            "joint|spacecraft: one NLP/LP over all spacecraft, or the seed's one per spacecraft swept "
+            "(default: joint for ipopt, spacecraft for slp)");
         add("out", po::value(&o.out)->default_value(o.out), "output directory");
         add("quiet,q", "print only errors");
         po::options_description hidden;
@@ -173,7 +177,7 @@ int main(int argc, char **argv)
     try
     {
         if (formation != nullptr)
-            smoothing.emplace(o.smoother, o.cost);
+            smoothing.emplace(o.smoother, o.cost, o.decomposition);
     }
     catch (const std::exception &e)
     {

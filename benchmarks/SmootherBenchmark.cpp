@@ -1,13 +1,16 @@
 // smoother-benchmark: plans each scenario with ConnectorRRT (seeded), discretizes the path and smooths
 // it with IpoptSmoother (each Hessian mode), SlpSmoother (the seed's SLP, GLPK) and OMPL's
-// PathSimplifier (simplifyMax, then time-parameterized the same way), for each cost; prints one
-// Markdown table row per run. With --nodes, instead the seed's section 2.4 comparison: for each K,
-// Ipopt from no initial guess (straight lines at the parabolic/constant profile: the analog of DIDO)
-// against smoothing the plan, quadratic cost. Method "multistart": the best of 5 Ipopt runs from
-// perturbed warm starts (seed --seed), the reference of the 2% goal.
-// Usage: smoother-benchmark [--plan-time S] [--seed N] [--cost l1|quadratic|both]
-//                           [--hessian exact|lbfgs|both] [--methods ipopt,slp,simplifier,multistart]
-//                           [--nodes 8,15,20,30,40,50] [--ipopt-int NAME=VALUE]... SCENARIO.yaml...
+// PathSimplifier (reduceVertices and shortcutPath, then time-parameterized the same way), for each cost;
+// method "sweep" is IpoptSmoother with the seed's per-spacecraft decomposition; prints one Markdown table row
+// per run. With --nodes, instead the seed's section 2.4 comparison: for each K, Ipopt from no initial guess
+// (straight lines at the parabolic/constant profile: the analog of DIDO) against smoothing the plan,
+// quadratic cost. Method "multistart": the best of 5 Ipopt runs from perturbed warm starts (seed --seed), the
+// reference of the 2% goal. Usage: smoother-benchmark [--plan-time S] [--seed N] [--cost
+// l1|quadratic|both]
+//                           [--hessian exact|lbfgs|both] [--methods ipopt,sweep,slp,simplifier,multistart]
+//                           [--trust-region L|inf] [--attitude-trust-region Q]
+//                           [--nodes 8,15,20,30,40,50] [--ipopt-int|--ipopt-num|--ipopt-str NAME=VALUE]...
+//                           SCENARIO.yaml...
 #include "ompl_formation/planners/ConnectorRRT.h"
 #include "ompl_formation/smoothing/IpoptSmoother.h"
 #include "ompl_formation/smoothing/SlpSmoother.h"
@@ -42,6 +45,9 @@ namespace
         std::vector<std::string> methods{"ipopt", "slp", "simplifier"};
         std::vector<unsigned int> nodes;
         std::vector<std::pair<std::string, int>> ipoptIntegers;
+        std::vector<std::pair<std::string, double>> ipoptNumbers;
+        double trustRegion{-1.0}, attitudeTrustRegion{-1.0};
+        std::vector<std::pair<std::string, std::string>> ipoptStrings;
         std::vector<std::string> scenarios;
     };
 
@@ -59,6 +65,10 @@ namespace
             };
             if (arg == "--plan-time")
                 o.planTime = std::stod(next());
+            else if (arg == "--trust-region")
+                o.trustRegion = std::stod(next());
+            else if (arg == "--attitude-trust-region")
+                o.attitudeTrustRegion = std::stod(next());
             else if (arg == "--seed")
                 o.seed = std::stoul(next());
             else if (arg == "--cost")
@@ -74,13 +84,19 @@ namespace
                     throw std::invalid_argument("--hessian expects exact, lbfgs or both");
                 o.exact = v == "both" ? std::vector<bool>{true, false} : std::vector<bool>{v == "exact"};
             }
-            else if (arg == "--ipopt-int")
+            else if (arg == "--ipopt-int" || arg == "--ipopt-num" || arg == "--ipopt-str")
             {
                 const std::string v = next();
                 const auto eq = v.find('=');
                 if (eq == std::string::npos)
-                    throw std::invalid_argument("--ipopt-int expects NAME=VALUE");
-                o.ipoptIntegers.emplace_back(v.substr(0, eq), std::stoi(v.substr(eq + 1)));
+                    throw std::invalid_argument(arg + " expects NAME=VALUE");
+                const std::string name = v.substr(0, eq), value = v.substr(eq + 1);
+                if (arg == "--ipopt-int")
+                    o.ipoptIntegers.emplace_back(name, std::stoi(value));
+                else if (arg == "--ipopt-num")
+                    o.ipoptNumbers.emplace_back(name, std::stod(value));
+                else
+                    o.ipoptStrings.emplace_back(name, value);
             }
             else if (arg == "--methods" || arg == "--nodes")
             {
@@ -131,7 +147,7 @@ namespace
       protected:
         Candidate optimize(const Trajectory &) override
         {
-            return {t_, "simplifyMax " + std::to_string(seconds_) + " s", 0};
+            return {t_, "reduceVertices+shortcutPath " + std::to_string(seconds_) + " s", 0};
         }
 
       private:
@@ -143,8 +159,17 @@ namespace
                              const TimeParameterization &tp, CostType cost)
     {
         const auto begin = std::chrono::steady_clock::now();
+        // Only the simplifier's steps that check every new motion with the space's (certified) motion
+        // validator: simplifyMax also smooths with B-splines, whose result fails verifyPath on most
+        // multi-spacecraft scenarios ("may slightly touch on an invalid region").
         ompl::geometric::PathGeometric simplified = path;
-        ompl::geometric::PathSimplifier(setup.getSpaceInformation()).simplifyMax(simplified);
+        ompl::geometric::PathSimplifier simplifier(setup.getSpaceInformation());
+        for (int pass = 0; pass < 10; ++pass)
+        {
+            const bool reduced = simplifier.reduceVertices(simplified);
+            if (!simplifier.shortcutPath(simplified) && !reduced)
+                break;
+        }
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         TimeParameterization same = tp;
@@ -314,8 +339,18 @@ int main(int argc, char **argv)
                             IpoptSmoother smoother(setup);
                             smoother.setCostType(cost);
                             smoother.setExactHessian(exact);
+                            if (o.trustRegion > 0.0)
+                                smoother.setTrustRegion(o.trustRegion);
+                            if (o.attitudeTrustRegion > 0.0)
+                                smoother.setAttitudeTrustRegion(o.attitudeTrustRegion);
+                            if (method == "sweep")
+                                smoother.setDecomposition(IpoptSmoother::Decomposition::PerSpacecraft);
                             for (const auto &[option, value] : o.ipoptIntegers)
                                 smoother.setIntegerOption(option, value);
+                            for (const auto &[option, value] : o.ipoptNumbers)
+                                smoother.setNumericOption(option, value);
+                            for (const auto &[option, value] : o.ipoptStrings)
+                                smoother.setStringOption(option, value);
                             name += exact ? " exact" : " lbfgs";
                             r = smoother.smooth(initial);
                         }

@@ -3,6 +3,7 @@
 
 #include "ompl_formation/smoothing/Smoother.h"
 
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,10 +19,20 @@ namespace ompl_formation
         smooth exactly as the seed's LP does (Eqs. 2.32-2.34): one slack a >= |u| per input component
         u. Derivatives: exact first derivatives (the constraints' Quaternion gradients), limited-memory
         second derivatives by central differences of those (setExactHessian(), default) or Ipopt's
-        limited-memory quasi-Newton approximation. See docs/smoothing.md. */
+        limited-memory quasi-Newton approximation. The NLP is solved for all spacecraft at once
+        (Decomposition::Joint) or, as the seed did, one spacecraft at a time with the others held fixed,
+        swept until a sweep stops improving the cost (Decomposition::PerSpacecraft). See
+        docs/smoothing.md. */
     class IpoptSmoother : public Smoother
     {
       public:
+        /** \brief How the NLP is split. */
+        enum class Decomposition
+        {
+            Joint,         ///< one NLP over every spacecraft (the coupled constraints' exact optimum)
+            PerSpacecraft  ///< the seed's: one NLP per spacecraft, the others fixed, swept in order
+        };
+
         /** \brief Smoother for the problem of \a setup. */
         explicit IpoptSmoother(const FormationSetup &setup);
 
@@ -37,7 +48,40 @@ namespace ompl_formation
         /** \brief See setTolerance(). */
         double getTolerance() const { return tolerance_; }
 
-        /** \brief Ipopt max_cpu_time, s; default 120. */
+        /** \brief Joint or per-spacecraft NLPs; default Joint. */
+        void setDecomposition(Decomposition decomposition) { decomposition_ = decomposition; }
+        /** \brief See setDecomposition(). */
+        Decomposition getDecomposition() const { return decomposition_; }
+        /** \brief Joint only: the trust region that makes constraint screening safe, length units
+            (infinite: one NLP with every constraint at every point). Each round solves the NLP with every
+            position coordinate within this of the round's start and every quaternion component within
+            getAttitudeTrustRegion(), keeping only the constraints that can become active in that box
+            (the constraints' stepBound()); a round whose solution stays off the box is a local optimum
+            of the whole problem and ends the rounds, otherwise the next round starts from it. Default
+            infinite (no rounds: measured slower, docs/smoothing.md). */
+        void setTrustRegion(double length);
+        /** \brief See setTrustRegion(). */
+        double getTrustRegion() const { return trustRegion_; }
+        /** \brief Joint only: the trust region of the quaternion components (dimensionless); default 0.2
+            (turns up to 4 asin(0.2) = 46 deg). */
+        void setAttitudeTrustRegion(double component);
+        /** \brief See setAttitudeTrustRegion(). */
+        double getAttitudeTrustRegion() const { return attitudeTrustRegion_; }
+        /** \brief Joint only: the most trust-region rounds; default 20. */
+        void setMaxRounds(int rounds);
+        /** \brief See setMaxRounds(). */
+        int getMaxRounds() const { return maxRounds_; }
+        /** \brief PerSpacecraft only: the most sweeps over the spacecraft; default 50. */
+        void setMaxSweeps(int sweeps);
+        /** \brief See setMaxSweeps(). */
+        int getMaxSweeps() const { return maxSweeps_; }
+        /** \brief PerSpacecraft only: stop when a sweep lowers the cost by less than this fraction of
+            it (relative); default 1e-4. */
+        void setSweepTolerance(double tolerance);
+        /** \brief See setSweepTolerance(). */
+        double getSweepTolerance() const { return sweepTolerance_; }
+        /** \brief Wall-clock limit of the whole optimization (all sweeps), s; passed to Ipopt as
+            max_cpu_time for what is left; default 120. */
         void setTimeLimit(double seconds);
         /** \brief See setTimeLimit(). */
         double getTimeLimit() const { return timeLimit_; }
@@ -89,6 +133,12 @@ namespace ompl_formation
 
       private:
         int maxIterations_{3000};
+        Decomposition decomposition_{Decomposition::Joint};
+        int maxSweeps_{50};
+        double trustRegion_{std::numeric_limits<double>::infinity()};
+        double attitudeTrustRegion_{0.2};
+        int maxRounds_{20};
+        double sweepTolerance_{1e-4};
         double tolerance_{1e-6};
         double timeLimit_{120.0};
         int printLevel_{0};

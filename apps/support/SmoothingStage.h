@@ -18,8 +18,10 @@ namespace ompl_formation::apps
     {
       public:
         /** \brief Smoother \a smoother ("ipopt", "slp" or "none") with cost \a cost ("l1" or
-            "quadratic"). \throws std::invalid_argument on other names. */
-        SmoothingStage(std::string smoother, const std::string &cost);
+            "quadratic") and \a decomposition ("joint", "spacecraft": the seed's sweeps, or "" for the
+            smoother's default: joint for Ipopt, per spacecraft for SLP).
+            \throws std::invalid_argument on other names. */
+        SmoothingStage(std::string smoother, const std::string &cost, std::string decomposition = "");
 
         /** \brief Runs on \a path of \a setup, printing progress to \a log, writing into \a dir.
             Returns false if no trajectory passed verification (nothing is written then). */
@@ -32,6 +34,7 @@ namespace ompl_formation::apps
       private:
         std::string smoother_;
         CostType cost_;
+        std::string decomposition_;
         std::optional<SmoothingResult> result_;
     };
 }  // namespace ompl_formation::apps

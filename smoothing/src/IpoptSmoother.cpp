@@ -4,6 +4,9 @@
 
 #include <IpIpoptApplication.hpp>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 namespace ompl_formation
@@ -118,10 +121,42 @@ namespace ompl_formation
         numericOptions_.emplace_back(name, value);
     }
 
+    void IpoptSmoother::setMaxSweeps(int sweeps)
+    {
+        requirePositive(sweeps, "the sweep limit");
+        maxSweeps_ = sweeps;
+    }
+
+    void IpoptSmoother::setTrustRegion(double length)
+    {
+        requirePositive(length, "the trust region");
+        trustRegion_ = length;
+    }
+
+    void IpoptSmoother::setAttitudeTrustRegion(double component)
+    {
+        requirePositive(component, "the attitude trust region");
+        attitudeTrustRegion_ = component;
+    }
+
+    void IpoptSmoother::setMaxRounds(int rounds)
+    {
+        requirePositive(rounds, "the round limit");
+        maxRounds_ = rounds;
+    }
+
+    void IpoptSmoother::setSweepTolerance(double tolerance)
+    {
+        if (!(tolerance >= 0.0))
+            throw std::invalid_argument("IpoptSmoother: the sweep tolerance must be >= 0");
+        sweepTolerance_ = tolerance;
+    }
+
     Smoother::Candidate IpoptSmoother::optimize(const Trajectory &initial)
     {
-        Ipopt::SmartPtr<SmootherNlp> nlp = new SmootherNlp(initial, constraints(), lowerBound(), upperBound(),
-                                                           getCostType(), getProgressCallback());
+        const auto begin = std::chrono::steady_clock::now();
+        const auto elapsed = [&begin]
+        { return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(); };
         Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
         app->Options()->SetStringValue("sb", "yes");  // no banner
         app->Options()->SetIntegerValue("print_level", printLevel_);
@@ -129,7 +164,6 @@ namespace ompl_formation
         app->Options()->SetIntegerValue("limited_memory_max_history", history_);
         app->Options()->SetIntegerValue("max_iter", maxIterations_);
         app->Options()->SetNumericValue("tol", tolerance_);
-        app->Options()->SetNumericValue("max_cpu_time", timeLimit_);
         app->Options()->SetStringValue("mu_strategy", "adaptive");
         app->Options()->SetIntegerValue("mumps_pivot_order", mumpsPivotOrder_);
         app->Options()->SetIntegerValue("mumps_mem_percent", mumpsMemPercent_);
@@ -146,9 +180,108 @@ namespace ompl_formation
             require(app->Options()->SetNumericValue(name, value), name + " = " + std::to_string(value));
         if (app->Initialize() != Ipopt::Solve_Succeeded)
             throw std::runtime_error("IpoptSmoother: Ipopt failed to initialize");
-        const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
-        Candidate candidate{nlp->solution(), "ipopt: " + statusName(status), nlp->iterations(),
-                            status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level};
-        return candidate;
+
+        // One NLP over the spacecraft of scope, within what is left of the time limit.
+        bool boxActive = false;
+        const auto solve = [&](const Trajectory &from, SmootherNlp::Scope scope, SmootherProgress progress)
+        {
+            app->Options()->SetNumericValue("max_cpu_time", std::max(1e-3, timeLimit_ - elapsed()));
+            Ipopt::SmartPtr<SmootherNlp> nlp =
+                new SmootherNlp(from, constraints(), lowerBound(), upperBound(), getCostType(),
+                                std::move(progress), std::move(scope));
+            const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
+            boxActive = nlp->boxActive();
+            return Candidate{nlp->solution(), "ipopt: " + statusName(status), nlp->iterations(),
+                             status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level};
+        };
+        const unsigned int numSpacecraft = initial.numSpacecraft(), numSteps = initial.numSteps();
+        if (decomposition_ == Decomposition::Joint && !std::isfinite(trustRegion_))
+            return solve(initial, SmootherNlp::Scope::whole(numSpacecraft, numSteps, constraints()),
+                         getProgressCallback());
+        if (decomposition_ == Decomposition::Joint)
+        {
+            // Trust-region rounds with safe screening; iterations are counted across rounds.
+            Candidate current{initial, "", 0, false};
+            int rounds = 0;
+            while (rounds < maxRounds_ && elapsed() < timeLimit_)
+            {
+                ++rounds;
+                const int base = current.iterations;
+                SmootherProgress progress;
+                if (getProgressCallback())
+                    progress = [&](int iteration, double cost, double infeasibility)
+                    { getProgressCallback()(base + iteration, cost, infeasibility); };
+                Candidate round = solve(current.trajectory,
+                                        SmootherNlp::Scope::screened(current.trajectory, constraints(),
+                                                                     trustRegion_, attitudeTrustRegion_, 0.0),
+                                        std::move(progress));
+                current.iterations += round.iterations;
+                current.status = round.status;
+                if (!round.converged)
+                {
+                    // Keep an unconverged round only if it is the first (smooth() checks it).
+                    if (rounds == 1)
+                        current.trajectory = std::move(round.trajectory);
+                    break;
+                }
+                current.trajectory = std::move(round.trajectory);
+                if (!boxActive)
+                {
+                    current.converged = true;
+                    break;
+                }
+            }
+            current.status += " (" + std::to_string(rounds) + (rounds == 1 ? " round" : " rounds") + ")";
+            return current;
+        }
+
+        // The seed's decomposition: spacecraft i moves, the others stay; a move is kept if it lowers the
+        // cost and keeps i's constraints met between the points (the joint check runs in smooth()).
+        std::vector<TrajectoryVerifier> local;
+        for (unsigned int i = 0; i < numSpacecraft; ++i)
+        {
+            std::vector<FormationConstraintPtr> involving;
+            for (const FormationConstraintPtr &c : constraints())
+            {
+                const std::vector<unsigned int> s = c->spacecraft();
+                if (std::find(s.begin(), s.end(), i) != s.end())
+                    involving.push_back(c);
+            }
+            local.emplace_back(std::move(involving), initial.snapshot(0), initial.snapshot(numSteps),
+                               lowerBound(), upperBound());
+            local.back().setSubSamples(getVerifier().getSubSamples());
+        }
+        Candidate current{initial, "", 0, false};
+        double cost = SmoothingCost::evaluate(initial, getCostType());
+        int sweeps = 0, solved = 0;
+        bool timedOut = false;
+        while (sweeps < maxSweeps_ && !current.converged && !timedOut)
+        {
+            const double before = cost;
+            ++sweeps;
+            for (unsigned int i = 0; i < numSpacecraft && !timedOut; ++i)
+            {
+                Candidate move = solve(current.trajectory,
+                                       SmootherNlp::Scope::spacecraft(i, numSteps, constraints()), nullptr);
+                current.iterations += move.iterations;
+                timedOut = elapsed() >= timeLimit_;
+                const double moved = SmoothingCost::evaluate(move.trajectory, getCostType());
+                if (moved < cost && local[i].verify(move.trajectory).minMarginFine >= 0.0)
+                {
+                    current.trajectory = std::move(move.trajectory);
+                    cost = moved;
+                }
+                if (getProgressCallback())
+                    getProgressCallback()(solved, cost, 0.0);
+                ++solved;
+            }
+            current.converged = !timedOut && before - cost <= sweepTolerance_ * before;
+        }
+        current.status = "ipopt: " + std::to_string(sweeps) + " sweeps of " + std::to_string(numSpacecraft) +
+                         " spacecraft, " +
+                         (current.converged ? "converged"
+                          : timedOut        ? "time limit"
+                                            : "sweep limit");
+        return current;
     }
 }  // namespace ompl_formation

@@ -17,20 +17,75 @@ namespace ompl_formation
         }
     }  // namespace
 
+    SmootherNlp::Scope SmootherNlp::Scope::whole(unsigned int numSpacecraft, unsigned int numSteps,
+                                                 const std::vector<FormationConstraintPtr> &constraints)
+    {
+        Scope scope;
+        for (unsigned int i = 0; i < numSpacecraft; ++i)
+            scope.free.push_back(i);
+        for (unsigned int k = 2; k < numSteps; ++k)
+            for (unsigned int c = 0; c < constraints.size(); ++c)
+                scope.rows.push_back({k, c});
+        return scope;
+    }
+
+    SmootherNlp::Scope SmootherNlp::Scope::spacecraft(unsigned int i, unsigned int numSteps,
+                                                      const std::vector<FormationConstraintPtr> &constraints)
+    {
+        Scope scope;
+        scope.free = {i};
+        for (unsigned int k = 2; k < numSteps; ++k)
+            for (unsigned int c = 0; c < constraints.size(); ++c)
+            {
+                const std::vector<unsigned int> involved = constraints[c]->spacecraft();
+                if (std::find(involved.begin(), involved.end(), i) != involved.end())
+                    scope.rows.push_back({k, c});
+            }
+        return scope;
+    }
+
+    SmootherNlp::Scope SmootherNlp::Scope::screened(const Trajectory &center,
+                                                    const std::vector<FormationConstraintPtr> &constraints,
+                                                    double positionBox, double quaternionBox, double slack)
+    {
+        Scope scope;
+        scope.positionBox = positionBox;
+        scope.quaternionBox = quaternionBox;
+        for (unsigned int i = 0; i < center.numSpacecraft(); ++i)
+            scope.free.push_back(i);
+        // |q - q0| <= 2 quaternionBox (four components); between unit quaternions |q - q0| = 2 sin(phi / 4).
+        const std::vector<double> move(center.numSpacecraft(), std::sqrt(3.0) * positionBox);
+        const std::vector<double> turn(center.numSpacecraft(), 4.0 * std::asin(std::min(1.0, quaternionBox)));
+        for (unsigned int k = 2; k < center.numSteps(); ++k)
+        {
+            const FormationSnapshot snapshot = center.snapshot(k);
+            for (unsigned int c = 0; c < constraints.size(); ++c)
+                if (constraints[c]->margin(snapshot, ConstraintLimit::Safe) <=
+                    constraints[c]->stepBound(snapshot, move, turn) + slack)
+                    scope.rows.push_back({k, c});
+        }
+        return scope;
+    }
+
     SmootherNlp::SmootherNlp(const Trajectory &initial,
                              const std::vector<FormationConstraintPtr> &constraints,
                              const Eigen::Vector3d &lower, const Eigen::Vector3d &upper, CostType cost,
-                             SmootherProgress progress)
+                             SmootherProgress progress, Scope scope)
         : initial_(initial),
           constraints_(constraints),
           lower_(lower),
           upper_(upper),
           cost_(cost),
           progress_(std::move(progress)),
+          free_(std::move(scope.free)),
+          rows_(std::move(scope.rows)),
           numSpacecraft_(initial.numSpacecraft()),
+          numFree_(static_cast<unsigned int>(free_.size())),
           numSteps_(initial.numSteps()),
           dt_(initial.timeStep()),
-          solution_(initial)
+          solution_(initial),
+          positionBox_(scope.positionBox),
+          quaternionBox_(scope.quaternionBox)
     {
         assert(numSteps_ >= 2);
         // Rest at the start (r-dot(0) = 0, w(0) = 0) is r(1) = r(0), q(1) = q(0).
@@ -40,16 +95,58 @@ namespace ompl_formation
             solution_.at(1, i).attitude = solution_.at(0, i).attitude;
         }
         solution_.rebuild();
-        slackBase_ = static_cast<std::size_t>(numSteps_ + 1) * numSpacecraft_ * 7;
+        slot_.assign(numSpacecraft_, -1);
+        for (unsigned int s = 0; s < numFree_; ++s)
+        {
+            assert(free_[s] < numSpacecraft_ && slot_[free_[s]] < 0);
+            slot_[free_[s]] = static_cast<int>(s);
+        }
+        // The constraints' gradients have fixed sparsity patterns (collisions: positions only; absolute
+        // pointing: one attitude), found once per constraint by evaluating the gradient at the start.
+        std::vector<std::vector<unsigned int>> patterns(constraints_.size());
+        for (const PathRow &row : rows_)
+        {
+            assert(row.step >= 2 && row.step < numSteps_ && row.constraint < constraints_.size());
+            const FormationConstraint &constraint = *constraints_[row.constraint];
+            rowInvolved_.push_back(freeInvolved(constraint));
+            assert(!rowInvolved_.back().empty());
+            std::vector<unsigned int> &pattern = patterns[row.constraint];
+            if (pattern.empty())
+            {
+                scratch_.clear();
+                constraint.gradient(solution_.snapshot(row.step), AttitudeCoordinates::Quaternion, scratch_,
+                                    0);
+                for (const GradientEntry &g : scratch_)
+                    if (slot_[g.index / 7] >= 0)
+                        pattern.push_back(static_cast<unsigned int>(g.index));
+                std::sort(pattern.begin(), pattern.end());
+                pattern.erase(std::unique(pattern.begin(), pattern.end()), pattern.end());
+            }
+            rowCoordinates_.push_back(pattern);
+        }
+        slackBase_ = static_cast<std::size_t>(numSteps_ + 1) * numFree_ * 7;
         numVariables_ =
-            slackBase_ +
-            (cost_ == CostType::L1 ? static_cast<std::size_t>(numSteps_) * numSpacecraft_ * 6 : 0);
+            slackBase_ + (cost_ == CostType::L1 ? static_cast<std::size_t>(numSteps_) * numFree_ * 6 : 0);
+        // The fixed spacecraft's entries of the snapshots never change.
         snapshots_.resize(numSteps_ + 1);
-        for (auto &s : snapshots_)
-            s.resize(numSpacecraft_);
-        inputs_.resize(static_cast<std::size_t>(numSteps_) * numSpacecraft_);
+        for (unsigned int k = 0; k <= numSteps_; ++k)
+        {
+            snapshots_[k].resize(numSpacecraft_);
+            for (unsigned int i = 0; i < numSpacecraft_; ++i)
+                snapshots_[k].set(i, solution_.at(k, i).position, solution_.at(k, i).attitude);
+        }
+        inputs_.resize(static_cast<std::size_t>(numSteps_) * numFree_);
         buildStructure();
         buildHessianStructure();
+    }
+
+    std::vector<unsigned int> SmootherNlp::freeInvolved(const FormationConstraint &constraint) const
+    {
+        std::vector<unsigned int> involved;
+        for (const unsigned int i : constraint.spacecraft())
+            if (slot_[i] >= 0)
+                involved.push_back(i);
+        return involved;
     }
 
     SmootherNlp::HessianBlock SmootherNlp::makeBlock(std::vector<std::size_t> vars)
@@ -75,26 +172,19 @@ namespace ompl_formation
         for (unsigned int k = 0; k < numSteps_; ++k)
         {
             const unsigned int span = k + 2 <= numSteps_ ? 3 : 2;
-            for (unsigned int i = 0; i < numSpacecraft_; ++i)
+            for (unsigned int s = 0; s < numFree_; ++s)
             {
                 std::vector<std::size_t> q, r;
                 for (unsigned int m = 0; m < span; ++m)
                     for (unsigned int c = 0; c < 7; ++c)
-                        (c < 3 ? r : q).push_back(var(k + m, i, c));
+                        (c < 3 ? r : q).push_back(var(k + m, s, c));
                 inputBlocks_.push_back(makeBlock(q));
                 if (cost_ == CostType::Quadratic)
                     positionBlocks_.push_back(makeBlock(r));
             }
         }
-        for (unsigned int k = 2; k < numSteps_; ++k)
-            for (const auto &constraint : constraints_)
-            {
-                std::vector<std::size_t> vars;
-                for (const unsigned int s : constraint->spacecraft())
-                    for (unsigned int c = 0; c < 7; ++c)
-                        vars.push_back(var(k, s, c));
-                pathBlocks_.push_back(makeBlock(vars));
-            }
+        for (std::size_t r = 0; r < rows_.size(); ++r)
+            pathBlocks_.push_back(makeBlock(rowVariables(r)));
     }
 
     template <typename Gradient>
@@ -124,17 +214,27 @@ namespace ompl_formation
                 values[block.slots[a * (a + 1) / 2 + b]] += 0.5 * weight * (hessian(a, b) + hessian(b, a));
     }
 
-    void SmootherNlp::localGradient(const FormationConstraint &constraint, const FormationSnapshot &snapshot,
-                                    const std::vector<unsigned int> &involved, double *out)
+    std::vector<std::size_t> SmootherNlp::rowVariables(std::size_t r) const
     {
-        std::fill(out, out + 7 * involved.size(), 0.0);
+        std::vector<std::size_t> vars;
+        for (const unsigned int code : rowCoordinates_[r])
+            vars.push_back(var(rows_[r].step, static_cast<unsigned int>(slot_[code / 7]), code % 7));
+        return vars;
+    }
+
+    void SmootherNlp::localGradient(const FormationConstraint &constraint, const FormationSnapshot &snapshot,
+                                    const std::vector<unsigned int> &coordinates, double *out)
+    {
+        std::fill(out, out + coordinates.size(), 0.0);
         scratch_.clear();
         constraint.gradient(snapshot, AttitudeCoordinates::Quaternion, scratch_, 0);
         for (const GradientEntry &g : scratch_)
         {
-            const auto found = std::find(involved.begin(), involved.end(), g.index / 7);
-            assert(found != involved.end());
-            out[7 * (found - involved.begin()) + g.index % 7] += g.value;
+            const auto found = std::lower_bound(coordinates.begin(), coordinates.end(), g.index);
+            if (found != coordinates.end() && *found == g.index)
+                out[found - coordinates.begin()] += g.value;
+            else
+                assert(slot_[g.index / 7] < 0);  // a fixed spacecraft's coordinate
         }
     }
 
@@ -146,44 +246,40 @@ namespace ompl_formation
             entries_.push_back({r, static_cast<Ipopt::Index>(col)});
         };
         for (unsigned int k = 2; k < numSteps_; ++k)
-            for (unsigned int i = 0; i < numSpacecraft_; ++i, ++row)
+            for (unsigned int s = 0; s < numFree_; ++s, ++row)
                 for (unsigned int c = 3; c < 7; ++c)
-                    add(row, var(k, i, c));
+                    add(row, var(k, s, c));
         unitRows_ = row;
-        for (unsigned int k = 2; k < numSteps_; ++k)
-            for (const auto &constraint : constraints_)
-            {
-                for (const unsigned int s : constraint->spacecraft())
-                    for (unsigned int c = 0; c < 7; ++c)
-                        add(row, var(k, s, c));
-                ++row;
-            }
+        for (std::size_t r = 0; r < rows_.size(); ++r, ++row)
+            for (const std::size_t v : rowVariables(r))
+                add(row, v);
         if (cost_ == CostType::L1)
             for (unsigned int k = 0; k < numSteps_; ++k)
             {
                 const unsigned int span = k + 2 <= numSteps_ ? 3 : 2;
-                for (unsigned int i = 0; i < numSpacecraft_; ++i)
+                for (unsigned int s = 0; s < numFree_; ++s)
                     for (unsigned int c = 0; c < 6; ++c)
                         for (int sign = 0; sign < 2; ++sign, ++row)
                         {
-                            add(row, slack(k, i, c));
+                            add(row, slack(k, s, c));
                             for (unsigned int m = 0; m < span; ++m)
                             {
                                 if (c < 3)
-                                    add(row, var(k + m, i, c));
+                                    add(row, var(k + m, s, c));
                                 else
                                     for (unsigned int d = 3; d < 7; ++d)
-                                        add(row, var(k + m, i, d));
+                                        add(row, var(k + m, s, d));
                             }
                         }
             }
         numRows_ = row;
     }
 
-    SmootherNlp::Inputs SmootherNlp::computeInputs(const double *x, unsigned int k, unsigned int i) const
+    SmootherNlp::Inputs SmootherNlp::computeInputs(const double *x, unsigned int k, unsigned int s) const
     {
         const bool last = k + 2 > numSteps_;
         const unsigned int k2 = last ? k + 1 : k + 2;
+        const unsigned int i = free_[s];
         return StepInputs::compute(
             initial_.inertia(i), dt_, {position(x, k, i), position(x, k + 1, i), position(x, k2, i)},
             {quaternion(x, k, i), quaternion(x, k + 1, i), quaternion(x, k2, i)}, last);
@@ -195,11 +291,11 @@ namespace ompl_formation
             return;
         cachedX_.assign(x, x + numVariables_);
         for (unsigned int k = 0; k <= numSteps_; ++k)
-            for (unsigned int i = 0; i < numSpacecraft_; ++i)
+            for (const unsigned int i : free_)
                 snapshots_[k].set(i, position(x, k, i), toQuaternion(quaternion(x, k, i)));
         for (unsigned int k = 0; k < numSteps_; ++k)
-            for (unsigned int i = 0; i < numSpacecraft_; ++i)
-                inputs_[k * numSpacecraft_ + i] = computeInputs(x, k, i);
+            for (unsigned int s = 0; s < numFree_; ++s)
+                inputs_[k * numFree_ + s] = computeInputs(x, k, s);
     }
 
     bool SmootherNlp::get_nlp_info(Ipopt::Index &n, Ipopt::Index &m, Ipopt::Index &nnz_jac_g,
@@ -219,24 +315,25 @@ namespace ompl_formation
         if (static_cast<std::size_t>(n) != numVariables_ || static_cast<std::size_t>(m) != numRows_)
             return false;
         for (unsigned int k = 0; k <= numSteps_; ++k)
-            for (unsigned int i = 0; i < numSpacecraft_; ++i)
+            for (unsigned int f = 0; f < numFree_; ++f)
             {
-                const SpacecraftSample &s = solution_.at(k, i);
+                const SpacecraftSample &s = solution_.at(k, free_[f]);
                 const Eigen::Vector4d q = s.attitude.coeffs();
                 for (unsigned int c = 0; c < 7; ++c)
                 {
-                    const std::size_t v = var(k, i, c);
+                    const std::size_t v = var(k, f, c);
+                    const double value = c < 3 ? s.position(c) : q(c - 3);
                     if (!isFree(k))
-                        x_l[v] = x_u[v] = c < 3 ? s.position(c) : q(c - 3);
+                        x_l[v] = x_u[v] = value;
                     else if (c < 3)
                     {
-                        x_l[v] = lower_(c);
-                        x_u[v] = upper_(c);
+                        x_l[v] = std::max(lower_(c), value - positionBox_);
+                        x_u[v] = std::min(upper_(c), value + positionBox_);
                     }
                     else
                     {
-                        x_l[v] = -unbounded;
-                        x_u[v] = unbounded;
+                        x_l[v] = std::max(-unbounded, value - quaternionBox_);
+                        x_u[v] = std::min(unbounded, value + quaternionBox_);
                     }
                 }
             }
@@ -260,22 +357,22 @@ namespace ompl_formation
         if (init_z || init_lambda || !init_x)
             return false;
         for (unsigned int k = 0; k <= numSteps_; ++k)
-            for (unsigned int i = 0; i < numSpacecraft_; ++i)
+            for (unsigned int f = 0; f < numFree_; ++f)
             {
-                const SpacecraftSample &s = solution_.at(k, i);
-                Eigen::Map<Eigen::Vector3d>(x + var(k, i, 0)) = s.position;
-                Eigen::Map<Eigen::Vector4d>(x + var(k, i, 3)) = s.attitude.coeffs();
+                const SpacecraftSample &s = solution_.at(k, free_[f]);
+                Eigen::Map<Eigen::Vector3d>(x + var(k, f, 0)) = s.position;
+                Eigen::Map<Eigen::Vector4d>(x + var(k, f, 3)) = s.attitude.coeffs();
             }
         if (cost_ == CostType::L1)
             for (unsigned int k = 0; k < numSteps_; ++k)
-                for (unsigned int i = 0; i < numSpacecraft_; ++i)
+                for (unsigned int f = 0; f < numFree_; ++f)
                 {
-                    const SpacecraftSample &s = solution_.at(k, i);
+                    const SpacecraftSample &s = solution_.at(k, free_[f]);
                     // Strictly inside a >= |u|: the interior-point method starts off the boundary.
                     for (unsigned int c = 0; c < 3; ++c)
                     {
-                        x[slack(k, i, c)] = std::abs(s.force(c)) + 1e-4;
-                        x[slack(k, i, 3 + c)] = std::abs(s.torque(c)) + 1e-4;
+                        x[slack(k, f, c)] = std::abs(s.force(c)) + 1e-4;
+                        x[slack(k, f, 3 + c)] = std::abs(s.torque(c)) + 1e-4;
                     }
                 }
         return true;
@@ -307,16 +404,16 @@ namespace ompl_formation
         }
         update(x);
         for (unsigned int k = 0; k < numSteps_; ++k)
-            for (unsigned int i = 0; i < numSpacecraft_; ++i)
+            for (unsigned int s = 0; s < numFree_; ++s)
             {
-                const Inputs &in = inputs_[k * numSpacecraft_ + i];
+                const Inputs &in = inputs_[k * numFree_ + s];
                 for (unsigned int m = 0; m < in.span; ++m)
                 {
                     const Eigen::Vector4d dq = 2.0 * dt_ * in.torqueJac[m].transpose() * in.torque;
                     for (unsigned int c = 0; c < 3; ++c)
-                        grad_f[var(k + m, i, c)] += 2.0 * dt_ * in.forceCoeff[m] * in.force(c);
+                        grad_f[var(k + m, s, c)] += 2.0 * dt_ * in.forceCoeff[m] * in.force(c);
                     for (unsigned int d = 0; d < 4; ++d)
-                        grad_f[var(k + m, i, 3 + d)] += dq(d);
+                        grad_f[var(k + m, s, 3 + d)] += dq(d);
                 }
             }
         return true;
@@ -327,20 +424,19 @@ namespace ompl_formation
         update(x);
         std::size_t row = 0;
         for (unsigned int k = 2; k < numSteps_; ++k)
-            for (unsigned int i = 0; i < numSpacecraft_; ++i)
+            for (const unsigned int i : free_)
                 g[row++] = quaternion(x, k, i).squaredNorm();
-        for (unsigned int k = 2; k < numSteps_; ++k)
-            for (const auto &constraint : constraints_)
-                g[row++] = constraint->margin(snapshots_[k], ConstraintLimit::Safe);
+        for (const PathRow &r : rows_)
+            g[row++] = constraints_[r.constraint]->margin(snapshots_[r.step], ConstraintLimit::Safe);
         if (cost_ == CostType::L1)
             for (unsigned int k = 0; k < numSteps_; ++k)
-                for (unsigned int i = 0; i < numSpacecraft_; ++i)
+                for (unsigned int s = 0; s < numFree_; ++s)
                 {
-                    const Inputs &in = inputs_[k * numSpacecraft_ + i];
+                    const Inputs &in = inputs_[k * numFree_ + s];
                     for (unsigned int c = 0; c < 6; ++c)
                     {
                         const double u = c < 3 ? in.force(c) : in.torque(c - 3);
-                        const double a = x[slack(k, i, c)];
+                        const double a = x[slack(k, s, c)];
                         g[row++] = a + u;
                         g[row++] = a - u;
                     }
@@ -370,21 +466,20 @@ namespace ompl_formation
         update(x);
         std::size_t e = 0;
         for (unsigned int k = 2; k < numSteps_; ++k)
-            for (unsigned int i = 0; i < numSpacecraft_; ++i)
+            for (unsigned int s = 0; s < numFree_; ++s)
                 for (unsigned int c = 3; c < 7; ++c)
-                    values[e++] = 2.0 * x[var(k, i, c)];
-        for (unsigned int k = 2; k < numSteps_; ++k)
-            for (const auto &constraint : constraints_)
-            {
-                const std::vector<unsigned int> involved = constraint->spacecraft();
-                localGradient(*constraint, snapshots_[k], involved, values + e);
-                e += 7 * involved.size();
-            }
+                    values[e++] = 2.0 * x[var(k, s, c)];
+        for (std::size_t r = 0; r < rows_.size(); ++r)
+        {
+            localGradient(*constraints_[rows_[r].constraint], snapshots_[rows_[r].step], rowCoordinates_[r],
+                          values + e);
+            e += rowCoordinates_[r].size();
+        }
         if (cost_ == CostType::L1)
             for (unsigned int k = 0; k < numSteps_; ++k)
-                for (unsigned int i = 0; i < numSpacecraft_; ++i)
+                for (unsigned int s = 0; s < numFree_; ++s)
                 {
-                    const Inputs &in = inputs_[k * numSpacecraft_ + i];
+                    const Inputs &in = inputs_[k * numFree_ + s];
                     for (unsigned int c = 0; c < 6; ++c)
                         for (const double sign : {1.0, -1.0})
                         {
@@ -421,19 +516,17 @@ namespace ompl_formation
         update(x);
         std::fill(values, values + hessianEntries_.size(), 0.0);
         work_.assign(x, x + numVariables_);
-        const std::size_t l1Rows = numRows_ - unitRows_ - (numSteps_ - 2) * constraints_.size();
-        const double *l1 = lambda + (numRows_ - l1Rows);
+        const double *l1 = lambda + unitRows_ + rows_.size();
         std::size_t block = 0;
         for (unsigned int k = 0; k < numSteps_; ++k)
-            for (unsigned int i = 0; i < numSpacecraft_; ++i, ++block)
+            for (unsigned int s = 0; s < numFree_; ++s, ++block)
             {
                 // Torque terms: obj_factor dt |M|^2 (quadratic) or sum_c (lambda+ - lambda-) M_c (L1).
                 Eigen::Vector3d mu = Eigen::Vector3d::Zero();
                 if (cost_ == CostType::L1)
                     for (unsigned int c = 0; c < 3; ++c)
                     {
-                        const std::size_t r =
-                            ((static_cast<std::size_t>(k) * numSpacecraft_ + i) * 6 + 3 + c) * 2;
+                        const std::size_t r = ((static_cast<std::size_t>(k) * numFree_ + s) * 6 + 3 + c) * 2;
                         mu(c) = l1[r] - l1[r + 1];
                     }
                 const double weight = cost_ == CostType::L1 ? 1.0 : obj_factor;
@@ -441,7 +534,7 @@ namespace ompl_formation
                     inputBlocks_[block], weight,
                     [&](Eigen::VectorXd &g)
                     {
-                        const Inputs in = computeInputs(work_.data(), k, i);
+                        const Inputs in = computeInputs(work_.data(), k, s);
                         const Eigen::Vector3d d =
                             cost_ == CostType::L1 ? mu : Eigen::Vector3d(2.0 * dt_ * in.torque);
                         for (unsigned int m = 0; m < in.span; ++m)
@@ -465,31 +558,31 @@ namespace ompl_formation
                 if (isFree(k))
                 {
                     // |q|^2 = 1: 2 lambda I on q(k), the block's first four variables.
-                    const double weightUnit = 2.0 * lambda[(k - 2) * numSpacecraft_ + i];
+                    const double weightUnit = 2.0 * lambda[(k - 2) * numFree_ + s];
                     const HessianBlock &b = inputBlocks_[block];
                     for (std::size_t a = 0; a < 4; ++a)
                         values[b.slots[a * (a + 1) / 2 + a]] += weightUnit;
                 }
             }
-        std::size_t row = unitRows_, path = 0;
-        for (unsigned int k = 2; k < numSteps_; ++k)
-            for (const auto &constraint : constraints_)
-            {
-                const std::vector<unsigned int> involved = constraint->spacecraft();
-                FormationSnapshot &snap = snapshots_[k];
-                addDifferencedHessian(
-                    pathBlocks_[path++], lambda[row++],
-                    [&](Eigen::VectorXd &g)
-                    {
-                        for (const unsigned int s : involved)
-                            snap.set(s, position(work_.data(), k, s),
-                                     toQuaternion(quaternion(work_.data(), k, s)));
-                        localGradient(*constraint, snap, involved, g.data());
-                    },
-                    values);
-                for (const unsigned int s : involved)
-                    snap.set(s, position(x, k, s), toQuaternion(quaternion(x, k, s)));
-            }
+        for (std::size_t r = 0; r < rows_.size(); ++r)
+        {
+            const unsigned int k = rows_[r].step;
+            const FormationConstraint &constraint = *constraints_[rows_[r].constraint];
+            const std::vector<unsigned int> &involved = rowInvolved_[r];
+            FormationSnapshot &snap = snapshots_[k];
+            addDifferencedHessian(
+                pathBlocks_[r], lambda[unitRows_ + r],
+                [&](Eigen::VectorXd &g)
+                {
+                    for (const unsigned int i : involved)
+                        snap.set(i, position(work_.data(), k, i),
+                                 toQuaternion(quaternion(work_.data(), k, i)));
+                    localGradient(constraint, snap, rowCoordinates_[r], g.data());
+                },
+                values);
+            for (const unsigned int i : involved)
+                snap.set(i, position(x, k, i), toQuaternion(quaternion(x, k, i)));
+        }
         return true;
     }
 
@@ -512,8 +605,21 @@ namespace ompl_formation
         status_ = status;
         if (x == nullptr)
             return;
+        boxActive_ = false;
+        for (unsigned int k = 2; k < numSteps_; ++k)
+            for (unsigned int f = 0; f < numFree_; ++f)
+            {
+                const SpacecraftSample &s = solution_.at(k, free_[f]);
+                for (unsigned int c = 0; c < 7; ++c)
+                {
+                    const double box = c < 3 ? positionBox_ : quaternionBox_;
+                    const double from = c < 3 ? s.position(c) : s.attitude.coeffs()(c - 3);
+                    if (std::abs(x[var(k, f, c)] - from) >= box * (1.0 - 1e-6))
+                        boxActive_ = true;
+                }
+            }
         for (unsigned int k = 0; k <= numSteps_; ++k)
-            for (unsigned int i = 0; i < numSpacecraft_; ++i)
+            for (const unsigned int i : free_)
             {
                 solution_.at(k, i).position = position(x, k, i);
                 solution_.at(k, i).attitude = toQuaternion(quaternion(x, k, i));

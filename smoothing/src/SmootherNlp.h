@@ -8,25 +8,66 @@
 #include <IpTNLP.hpp>
 
 #include <array>
+#include <limits>
 #include <vector>
 
 namespace ompl_formation
 {
-    /** \brief Ipopt adapter of IpoptSmoother (private). Variable x[(k N + i) 7 + c]: c = 0..2 r_i(k),
-        c = 3..6 q_i(k) (x, y, z, w), k = 0..K; for the L1 cost then 6 slacks per (k < K, i): the
-        components of T_i(k), then of M_i(k). Rows: |q|^2 = 1 and the safe margins at free points
-        k = 2..K-1, then (L1) a + u >= 0 and a - u >= 0 for every input component u. */
+    /** \brief Ipopt adapter of IpoptSmoother (private). It optimizes the spacecraft of a Scope (all of
+        them for the joint problem, one for the seed's per-spacecraft decomposition), the others staying
+        as in the initial trajectory. Variable x[(k F + s) 7 + c] for the s-th free spacecraft (F of
+        them): c = 0..2 r(k), c = 3..6 q(k) (x, y, z, w), k = 0..K; for the L1 cost then 6 slacks per
+        (k < K, s): the components of T(k), then of M(k). Rows: |q|^2 = 1 at free points k = 2..K-1,
+        the safe margins of the Scope's (step, constraint) pairs, then (L1) a + u >= 0 and a - u >= 0
+        for every input component u. */
     class SmootherNlp : public Ipopt::TNLP
     {
       public:
+        /** \brief One path constraint row: constraint \a constraint (index) at point \a step. */
+        struct PathRow
+        {
+            unsigned int step, constraint;
+        };
+
+        /** \brief What is optimized: the spacecraft \a free (indices, increasing), the path
+            constraint rows enforced (each must involve a free spacecraft) and a box around the initial
+            trajectory: each position coordinate within \a positionBox (length) and each quaternion
+            component within \a quaternionBox of its initial value at every free point (infinite: none). */
+        struct Scope
+        {
+            std::vector<unsigned int> free;
+            std::vector<PathRow> rows;
+            double positionBox{std::numeric_limits<double>::infinity()};
+            double quaternionBox{std::numeric_limits<double>::infinity()};
+
+            /** \brief Every spacecraft, every constraint at every free point k = 2..K-1. */
+            static Scope whole(unsigned int numSpacecraft, unsigned int numSteps,
+                               const std::vector<FormationConstraintPtr> &constraints);
+            /** \brief Spacecraft \a i alone, with the constraints that involve it. */
+            static Scope spacecraft(unsigned int i, unsigned int numSteps,
+                                    const std::vector<FormationConstraintPtr> &constraints);
+            /** \brief Every spacecraft inside the box (\a positionBox, \a quaternionBox) around
+                \a center, with only the rows that can become active in it: constraint c at point k is
+                left out when its safe margin at \a center exceeds c.stepBound() for moves of
+                sqrt(3) positionBox and turns of 4 asin(min(1, quaternionBox)) (the largest turn between
+                unit quaternions 2 quaternionBox apart), plus \a slack. Inside the box a left-out
+                constraint therefore stays met. */
+            static Scope screened(const Trajectory &center,
+                                  const std::vector<FormationConstraintPtr> &constraints, double positionBox,
+                                  double quaternionBox, double slack);
+        };
+
         SmootherNlp(const Trajectory &initial, const std::vector<FormationConstraintPtr> &constraints,
                     const Eigen::Vector3d &lower, const Eigen::Vector3d &upper, CostType cost,
-                    SmootherProgress progress);
+                    SmootherProgress progress, Scope scope);
 
         /** \brief The last point Ipopt reported (finalize_solution), rebuilt. */
         const Trajectory &solution() const { return solution_; }
         /** \brief Ipopt's final status. */
         Ipopt::SolverReturn status() const { return status_; }
+        /** \brief Whether some free variable of the last point ended on the Scope's box (within
+            1e-6 of its size): if not, the box did not restrict the solution. */
+        bool boxActive() const { return boxActive_; }
         /** \brief Iterations seen by the intermediate callback. */
         int iterations() const { return iterations_; }
 
@@ -77,22 +118,31 @@ namespace ompl_formation
             Ipopt::Index row, col;
         };
 
-        std::size_t var(unsigned int k, unsigned int i, unsigned int c) const
+        /** Variable c of the s-th free spacecraft at point k. */
+        std::size_t var(unsigned int k, unsigned int s, unsigned int c) const
         {
-            return (static_cast<std::size_t>(k) * numSpacecraft_ + i) * 7 + c;
+            return (static_cast<std::size_t>(k) * numFree_ + s) * 7 + c;
         }
-        std::size_t slack(unsigned int k, unsigned int i, unsigned int c) const
+        std::size_t slack(unsigned int k, unsigned int s, unsigned int c) const
         {
-            return slackBase_ + (static_cast<std::size_t>(k) * numSpacecraft_ + i) * 6 + c;
+            return slackBase_ + (static_cast<std::size_t>(k) * numFree_ + s) * 6 + c;
         }
+        /** Position of spacecraft i (free or not) at point k. */
         Eigen::Vector3d position(const double *x, unsigned int k, unsigned int i) const
         {
-            return Eigen::Map<const Eigen::Vector3d>(x + var(k, i, 0));
+            if (slot_[i] < 0)
+                return solution_.at(k, i).position;
+            return Eigen::Map<const Eigen::Vector3d>(x + var(k, static_cast<unsigned int>(slot_[i]), 0));
         }
+        /** Quaternion (x y z w) of spacecraft i (free or not) at point k. */
         Eigen::Vector4d quaternion(const double *x, unsigned int k, unsigned int i) const
         {
-            return Eigen::Map<const Eigen::Vector4d>(x + var(k, i, 3));
+            if (slot_[i] < 0)
+                return solution_.at(k, i).attitude.coeffs();
+            return Eigen::Map<const Eigen::Vector4d>(x + var(k, static_cast<unsigned int>(slot_[i]), 3));
         }
+        /** The free spacecraft among those of \a constraint. */
+        std::vector<unsigned int> freeInvolved(const FormationConstraint &constraint) const;
 
         /** Recomputes the cached snapshots and inputs if \a x differs from the cached point. */
         void update(const double *x);
@@ -108,9 +158,12 @@ namespace ompl_formation
         template <typename Gradient>
         void addDifferencedHessian(const HessianBlock &block, double weight, Gradient gradient,
                                    double *values);
-        /** d margin / d (variables of the involved spacecraft at the snapshot's step), 7 per spacecraft. */
+        /** d margin / d (the \a coordinates, codes 7 i + c in increasing order, of the free spacecraft
+            at the snapshot's step); the fixed spacecraft's entries are dropped. */
         void localGradient(const FormationConstraint &constraint, const FormationSnapshot &snapshot,
-                           const std::vector<unsigned int> &involved, double *out);
+                           const std::vector<unsigned int> &coordinates, double *out);
+        /** The variables of path row r, in the order of rowCoordinates_[r]. */
+        std::vector<std::size_t> rowVariables(std::size_t r) const;
         bool isFree(unsigned int k) const { return k >= 2 && k < numSteps_; }
 
         const Trajectory &initial_;
@@ -118,7 +171,15 @@ namespace ompl_formation
         Eigen::Vector3d lower_, upper_;
         CostType cost_;
         SmootherProgress progress_;
-        unsigned int numSpacecraft_, numSteps_;
+        std::vector<unsigned int> free_;
+        std::vector<PathRow> rows_;
+        /** Per spacecraft: its position in free_, or -1 if it is fixed. */
+        std::vector<int> slot_;
+        /** Per path row: freeInvolved() of its constraint. */
+        std::vector<std::vector<unsigned int>> rowInvolved_;
+        /** Per path row: the codes 7 i + c of the free coordinates its constraint's gradient uses. */
+        std::vector<std::vector<unsigned int>> rowCoordinates_;
+        unsigned int numSpacecraft_, numFree_, numSteps_;
         double dt_;
         std::size_t slackBase_, numVariables_{0}, numRows_{0};
         std::size_t unitRows_{0};
@@ -134,6 +195,8 @@ namespace ompl_formation
         Trajectory solution_;
         Ipopt::SolverReturn status_{Ipopt::UNASSIGNED};
         int iterations_{0};
+        double positionBox_, quaternionBox_;
+        bool boxActive_{false};
     };
 }  // namespace ompl_formation
 

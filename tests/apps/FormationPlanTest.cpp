@@ -37,6 +37,14 @@ namespace
         return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err.str()};
     }
 
+    std::string readText(const fs::path &file)
+    {
+        std::ifstream in(file);
+        std::stringstream text;
+        text << in.rdbuf();
+        return text.str();
+    }
+
     fs::path freshDir(const std::string &name)
     {
         const fs::path dir = fs::path(FORMATION_BINARY_DIR) / "test_output" / name;
@@ -96,14 +104,13 @@ TEST_CASE("formation-plan solves the default scenario and the written path re-ve
     CHECK(r.err.find("path re-verified") != std::string::npos);
     REQUIRE(fs::exists(dir / "summary.json"));
     REQUIRE(fs::exists(dir / "path.json"));
-    std::ifstream summary(dir / "summary.json");
-    std::stringstream text;
-    text << summary.rdbuf();
-    CHECK(text.str().find("\"solved\": true") != std::string::npos);
-    CHECK(text.str().find("\"seed\": 3") != std::string::npos);
+    const std::string summary = readText(dir / "summary.json");
+    CHECK(summary.find("\"solved\": true") != std::string::npos);
+    CHECK(summary.find("\"seed\": 3") != std::string::npos);
     // Smoothed by default, and the trajectory passed the 10x check.
-    CHECK(text.str().find("\"smoother\": \"ipopt\"") != std::string::npos);
-    CHECK(text.str().find("\"trajectory_feasible\": true") != std::string::npos);
+    CHECK(summary.find("\"smoother\": \"ipopt\"") != std::string::npos);
+    CHECK(summary.find("\"decomposition\": \"joint\"") != std::string::npos);
+    CHECK(summary.find("\"trajectory_feasible\": true") != std::string::npos);
     CHECK(fs::exists(dir / "trajectory.csv"));
     CHECK(fs::exists(dir / "trajectory.json"));
 
@@ -149,6 +156,24 @@ TEST_CASE("formation-plan reports bad input with exit code 2 and writes nothing"
     CHECK(r.code == 2);
     CHECK(r.err.find("--smoother expects") != std::string::npos);
     CHECK_FALSE(fs::exists(out / "summary.json"));
+
+    r = run(scenarioPath("simple_maneuver") + " --decomposition halves --out " + out.string(), dir);
+    CHECK(r.code == 2);
+    CHECK(r.err.find("--decomposition expects joint or spacecraft") != std::string::npos);
+    CHECK_FALSE(fs::exists(out / "summary.json"));
+}
+
+TEST_CASE("formation-plan --decomposition spacecraft: the seed's sweeps, recorded in summary.json", "[apps]")
+{
+    const fs::path dir = freshDir("sweeps");
+    const Run r = run(
+        scenarioPath("coupled_maneuver") + " --seed 3 --decomposition spacecraft --out " + dir.string(), dir);
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const std::string summary = readText(dir / "summary.json");
+    CHECK(summary.find("\"decomposition\": \"spacecraft\"") != std::string::npos);
+    CHECK(summary.find("sweeps of 3 spacecraft") != std::string::npos);
+    CHECK(summary.find("\"trajectory_feasible\": true") != std::string::npos);
 }
 
 TEST_CASE("formation-plan exits 1 when the time limit is too short", "[apps]")

@@ -8,14 +8,27 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 using namespace ompl_formation;
 
 namespace
 {
-    std::string derivativeReport(const std::string &scenario, CostType cost, const std::string &file)
+    std::size_t count(const std::string &text, const std::string &what)
+    {
+        std::size_t n = 0;
+        for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+            ++n;
+        return n;
+    }
+
+    std::string derivativeReport(
+        const std::string &scenario, CostType cost, const std::string &file,
+        IpoptSmoother::Decomposition decomposition = IpoptSmoother::Decomposition::Joint,
+        double trustRegion = std::numeric_limits<double>::infinity())
     {
         FormationSetup setup(smoothing_test::scenario(scenario));
         TimeParameterization tp(setup.getFormationSpace());
@@ -25,6 +38,13 @@ namespace
         IpoptSmoother smoother(setup);
         smoother.setCostType(cost);
         smoother.setMaxIterations(1);
+        smoother.setDecomposition(decomposition);
+        smoother.setMaxSweeps(1);
+        if (std::isfinite(trustRegion))
+        {
+            smoother.setTrustRegion(trustRegion);
+            smoother.setMaxRounds(1);
+        }
         smoother.setMarginRetries(0);
         smoother.setStringOption("derivative_test", "first-order");
         smoother.setStringOption("derivative_test_print_all", "no");
@@ -53,4 +73,22 @@ TEST_CASE("Ipopt derivative_test: no errors in the first derivatives", "[smoothi
             CHECK(report.find("Starting derivative checker") != std::string::npos);
             CHECK(report.find("No errors detected by derivative checker") != std::string::npos);
         }
+}
+
+TEST_CASE("Ipopt derivative_test on the per-spacecraft NLPs and on a screened trust-region NLP",
+          "[smoothing]")
+{
+    // One NLP per spacecraft, the others fixed: their coordinates must drop out of every row.
+    const std::string sweeps = derivativeReport(
+        "coupled_maneuver", CostType::L1, std::string(FORMATION_BINARY_DIR) + "/derivative_test_sweeps.out",
+        IpoptSmoother::Decomposition::PerSpacecraft);
+    CHECK(count(sweeps, "Starting derivative checker") == 3);
+    CHECK(count(sweeps, "No errors detected by derivative checker") == 3);
+    // Screened rows and box bounds: the structure changes, the derivatives must not.
+    const std::string screened =
+        derivativeReport("coupled_maneuver", CostType::Quadratic,
+                         std::string(FORMATION_BINARY_DIR) + "/derivative_test_screened.out",
+                         IpoptSmoother::Decomposition::Joint, 1.0);
+    CHECK(count(screened, "Starting derivative checker") == 1);
+    CHECK(count(screened, "No errors detected by derivative checker") == 1);
 }

@@ -17,11 +17,28 @@ namespace ompl_formation::apps
     {
         /** Dynamics residual accepted for the unsmoothed plan, as the smoothers' default acceptance. */
         constexpr double dynamicsTolerance = 1e-6;
+
+        /** Sets \a smoother's decomposition from \a choice ("joint", "spacecraft", or "" for its default)
+            and writes back into \a choice the one it uses. Both smoothers name theirs alike. */
+        template <typename SmootherType>
+        std::unique_ptr<SmootherType> withDecomposition(std::unique_ptr<SmootherType> smoother,
+                                                        std::string &choice)
+        {
+            using Decomposition = typename SmootherType::Decomposition;
+            if (!choice.empty())
+                smoother->setDecomposition(choice == "spacecraft" ? Decomposition::PerSpacecraft
+                                                                  : Decomposition::Joint);
+            choice = smoother->getDecomposition() == Decomposition::Joint ? "joint" : "spacecraft";
+            return smoother;
+        }
     }  // namespace
 
-    SmoothingStage::SmoothingStage(std::string smoother, const std::string &cost)
-        : smoother_(std::move(smoother))
+    SmoothingStage::SmoothingStage(std::string smoother, const std::string &cost, std::string decomposition)
+        : smoother_(std::move(smoother)), decomposition_(std::move(decomposition))
     {
+        if (!decomposition_.empty() && decomposition_ != "joint" && decomposition_ != "spacecraft")
+            throw std::invalid_argument("--decomposition expects joint or spacecraft, got '" +
+                                        decomposition_ + "'");
         if (smoother_ != "ipopt" && smoother_ != "slp" && smoother_ != "none")
             throw std::invalid_argument("--smoother expects ipopt, slp or none, got '" + smoother_ + "'");
         if (cost == "l1")
@@ -65,9 +82,9 @@ namespace ompl_formation::apps
         {
             std::unique_ptr<Smoother> smoother;
             if (smoother_ == "slp")
-                smoother = std::make_unique<SlpSmoother>(setup);
+                smoother = withDecomposition(std::make_unique<SlpSmoother>(setup), decomposition_);
             else
-                smoother = std::make_unique<IpoptSmoother>(setup);
+                smoother = withDecomposition(std::make_unique<IpoptSmoother>(setup), decomposition_);
             smoother->setCostType(cost_);
             smoother->setProgressCallback(
                 [this, &log](int iteration, double cost, double infeasibility)
@@ -104,6 +121,10 @@ namespace ompl_formation::apps
     void SmoothingStage::summarize(JsonWriter &json) const
     {
         json.field("smoother", smoother_).field("cost", cost_ == CostType::L1 ? "l1" : "quadratic");
+        if (decomposition_.empty())
+            json.null("decomposition");
+        else
+            json.field("decomposition", decomposition_);
         if (!result_)
         {
             json.null("smoothing_time_s").null("cost_before").null("cost_after").null("cost_lower_bound");

@@ -1,0 +1,116 @@
+// IpoptSmoother's ways of splitting the NLP: the seed's per-spacecraft sweeps and the joint NLP in
+// trust-region rounds with screened constraints, against the one joint NLP.
+#include "SmoothingTestSupport.h"
+
+#include "ompl_formation/smoothing/IpoptSmoother.h"
+#include "ompl_formation/smoothing/TimeParameterization.h"
+
+#include <ompl/util/RandomNumbers.h>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+using namespace ompl_formation;
+
+namespace
+{
+    // OMPL's seed must be set before any random number generator exists: before the first test.
+    const bool seeded = []
+    {
+        ompl::RNG::setSeed(11);
+        return true;
+    }();
+
+    Trajectory initialTrajectory(const FormationSetup &setup, const ompl::geometric::PathGeometric &path)
+    {
+        TimeParameterization tp(setup.getFormationSpace());
+        tp.configure(setup.getScenario());
+        tp.setProfile(TimeParameterization::profileFor(CostType::L1));
+        return tp.compute(path);
+    }
+
+    SmoothingResult smooth(const FormationSetup &setup, const Trajectory &initial,
+                           const std::function<void(IpoptSmoother &)> &configure)
+    {
+        IpoptSmoother smoother(setup);
+        configure(smoother);
+        return smoother.smooth(initial);
+    }
+
+    void checkSound(const SmoothingResult &r)
+    {
+        INFO(r.status << ": " << r.fallback);
+        CHECK(r.feasible);
+        CHECK(r.fallback.empty());
+        CHECK(r.minMarginFine >= 0.0);
+        CHECK(r.maxDynamicsResidual < 1e-3);
+        CHECK(r.costAfter < r.costBefore);
+        CHECK(r.costAfter >= r.costLowerBound * (1.0 - 1e-6));
+    }
+}  // namespace
+
+TEST_CASE(
+    "Per-spacecraft sweeps and screened trust-region rounds: feasible, converged, rounds no costlier than "
+    "joint",
+    "[smoothing]")
+{
+    REQUIRE(seeded);
+    for (const char *name : {"coupled_maneuver", "formation_shape_change"})
+    {
+        INFO(name);
+        FormationSetup setup(smoothing_test::scenario(name));
+        const auto path = smoothing_test::planned(setup, 20.0);
+        REQUIRE(path.getStateCount() >= 2);
+        const Trajectory initial = initialTrajectory(setup, path);
+
+        const SmoothingResult joint = smooth(setup, initial, [](IpoptSmoother &) {});
+        checkSound(joint);
+
+        const SmoothingResult sweeps =
+            smooth(setup, initial,
+                   [](IpoptSmoother &s) { s.setDecomposition(IpoptSmoother::Decomposition::PerSpacecraft); });
+        checkSound(sweeps);
+        CHECK(sweeps.status.find("converged") != std::string::npos);
+
+        // Rounds end where the box is inactive: a KKT point of the joint NLP, though not necessarily the
+        // one joint solve's (on coupled_maneuver the rounds find a cheaper one, 3.27 against 3.41).
+        const SmoothingResult rounds =
+            smooth(setup, initial, [](IpoptSmoother &s) { s.setTrustRegion(1.0); });
+        checkSound(rounds);
+        CHECK(rounds.status.find("Solve_Succeeded") != std::string::npos);
+        CHECK(rounds.costAfter <= joint.costAfter * (1.0 + 1e-3));
+    }
+}
+
+TEST_CASE(
+    "Trust region: one round moves no position further than the box, and the screened-out constraints "
+    "stay met",
+    "[smoothing]")
+{
+    REQUIRE(seeded);
+    FormationSetup setup(smoothing_test::scenario("coupled_maneuver"));
+    const auto path = smoothing_test::planned(setup, 20.0);
+    REQUIRE(path.getStateCount() >= 2);
+    const Trajectory initial = initialTrajectory(setup, path);
+    constexpr double box = 0.05;
+    const SmoothingResult r = smooth(setup, initial,
+                                     [](IpoptSmoother &s)
+                                     {
+                                         s.setTrustRegion(box);
+                                         s.setMaxRounds(1);
+                                     });
+    INFO(r.status << ": " << r.fallback);
+    CHECK(r.feasible);
+    CHECK(r.minMarginFine >= 0.0);
+    CHECK(r.costAfter < r.costBefore);
+    double moved = 0.0;
+    for (unsigned int k = 2; k < initial.numSteps(); ++k)
+        for (unsigned int i = 0; i < initial.numSpacecraft(); ++i)
+            moved = std::max(
+                moved, (r.trajectory.at(k, i).position - initial.at(k, i).position).cwiseAbs().maxCoeff());
+    CHECK(moved <= box * (1.0 + 1e-6));
+    CHECK(moved >= 0.5 * box);  // the box was the binding limit: one round cannot reach the optimum
+}
