@@ -29,10 +29,12 @@ demo: build
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
-# Every benchmark config -> results/*.log -> results/benchmarks.db (Planner Arena) and results/tables.md.
+# Every benchmark config -> results/logs -> results/benchmarks.db (Planner Arena) and results/tables.md; the
+# coverage maps -> results/coverage; then the generated part of docs/results.md and docs/figures/*.png.
 # RESULTS_CONFIGS narrows it, e.g. RESULTS_CONFIGS=benchmarks/configs/table_3_1_*.cfg; MPIRUN="mpirun -np 4".
 results: build
 	/usr/bin/python3 scripts/make_results.py --app $(BUILD_DIR)/apps/formation-benchmark --out results \
+		--coverage-app $(BUILD_DIR)/benchmarks/coverage-map --doc docs/results.md \
 		$(if $(MPIRUN),--mpirun "$(MPIRUN)") $(or $(RESULTS_CONFIGS),$(filter-out %/ci_smoke.cfg,$(wildcard benchmarks/configs/*.cfg)))
 
 clean:

@@ -3,7 +3,8 @@
 add_library(formation_benchmark_support STATIC
   ${CMAKE_CURRENT_LIST_DIR}/benchmark/src/BenchmarkConfig.cpp
   ${CMAKE_CURRENT_LIST_DIR}/benchmark/src/CampaignBenchmark.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/benchmark/src/CampaignRanks.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/benchmark/src/CampaignRanks.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/benchmark/src/SolutionPathSaver.cpp)
 target_include_directories(formation_benchmark_support PUBLIC ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(formation_benchmark_support PUBLIC ompl_formation::ompl_formation)
 option(FORMATION_WITH_MPI "Build formation-benchmark with MPI if found" ON)

@@ -1,10 +1,11 @@
-# Support code shared by the command-line programs (result files, progress output).
+# Support code shared by the command-line programs (command line, result files, progress output).
 add_library(formation_app_support STATIC
+  support/src/CommandLine.cpp
   support/src/PathWriter.cpp
   support/src/ProgressLog.cpp
   support/src/SmoothingStage.cpp)
 target_include_directories(formation_app_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(formation_app_support PUBLIC ompl_formation::ompl_formation)
+target_link_libraries(formation_app_support PUBLIC ompl_formation::ompl_formation Boost::program_options)
 formation_set_warnings(formation_app_support)
 
 

@@ -1,17 +1,20 @@
 // formation-benchmark: runs a benchmark config (OMPL.app's ini format, docs/benchmarking.md) through
 // OMPL's Benchmark harness and writes OMPL's log format for ompl_benchmark_statistics / Planner Arena.
 // Under mpirun or srun the runs are spread over the ranks by index (and so by seed), one log per rank.
+// [benchmark] save_paths = all|shortest saves solution paths next to the log (SolutionPathSaver.h).
 // Exit codes: 0 campaign complete, 1 runtime failure, 2 bad input, 130 interrupted (finished runs kept
 // in "<log>.partial").
 #include "benchmark/BenchmarkConfig.h"
 #include "benchmark/CampaignBenchmark.h"
 #include "benchmark/CampaignRanks.h"
+#include "benchmark/SolutionPathSaver.h"
 #include "ompl_formation/planners/CountingStateSampler.h"
 #include "ompl_formation/planners/PlannerRegistry.h"
 #include "ompl_formation/spaces/AtomicFile.h"
 #include "ompl_formation/spaces/JsonWriter.h"
 #include "ompl_formation/spaces/ProblemFile.h"
 #include "ompl_formation/spaces/ScenarioError.h"
+#include "support/CommandLine.h"
 #include "support/ProgressLog.h"
 
 #include <ompl/util/Console.h>
@@ -57,33 +60,13 @@ namespace
         add("help,h", "print this help and exit");
         add("out", po::value(&o.out), "directory for the log (default: the config's output path as given)");
         add("quiet,q", "print only errors");
-        po::options_description all;
-        all.add(visible).add_options()("config", po::value(&o.config));
-        po::positional_options_description positional;
-        positional.add("config", 1);
         po::variables_map vm;
-        try
-        {
-            po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
-            po::notify(vm);
-        }
-        catch (const po::error &e)
-        {
-            std::cerr << "formation-benchmark: " << e.what() << "\n";
-            return 2;
-        }
-        if (vm.count("help"))
-        {
-            std::cout << "Usage: formation-benchmark CONFIG.cfg [options]\n"
-                         "       mpirun -np K formation-benchmark CONFIG.cfg [options]\n\n"
-                      << visible;
-            return 0;
-        }
-        if (o.config.empty())
-        {
-            std::cerr << "formation-benchmark: missing CONFIG.cfg (see --help)\n";
-            return 2;
-        }
+        const apps::CommandLine line("formation-benchmark",
+                                     "Usage: formation-benchmark CONFIG.cfg [options]\n"
+                                     "       mpirun -np K formation-benchmark CONFIG.cfg [options]\n",
+                                     "CONFIG.cfg", o.config);
+        if (const int code = line.parse(argc, argv, visible, vm); code >= 0)
+            return code;
         o.quiet = vm.count("quiet") != 0;
         return -1;
     }
@@ -189,6 +172,9 @@ int main(int argc, char **argv)
         return 2;
     }
 
+    // Path files are named after this rank's log: "<stem>[.rankR].<planner>...path".
+    apps::SolutionPathSaver paths(config.savePaths, fs::path(logPath).replace_extension("").string());
+
     apps::CampaignBenchmark campaign(*setup, config.name);
     campaign.addExperimentParameter("num_spacecraft", "INTEGER", std::to_string(numSpacecraft));
     campaign.addExperimentParameter("num_constraints", "INTEGER",
@@ -247,6 +233,8 @@ int main(int argc, char **argv)
                 if (current->name != current->type)
                     planner->setName(planner->getName() + "_" + current->name);
                 const auto &run = campaign.runOnce(planner, request);
+                // The problem definition still holds this run's solution until the next run clears it.
+                const std::string pathFile = paths.save(planner, runSeed);
                 checkpoint(campaign, partial, config.seed);
                 std::ostringstream s;
                 s << who << "run " << campaign.numRuns() << "/" << total << " " << planner->getName()
@@ -255,6 +243,8 @@ int main(int argc, char **argv)
                   << run.at("time REAL") << " s";
                 if (const auto it = run.find("iterations INTEGER"); it != run.end())
                     s << ", " << it->second << " iterations";
+                if (!pathFile.empty())
+                    s << ", path -> " << pathFile;
                 log(s.str());
             }
         }
@@ -282,6 +272,9 @@ int main(int argc, char **argv)
         std::cerr << "formation-benchmark: " << e.what() << "\n";
         return 1;
     }
-    log(who + "wrote " + logPath + " (" + std::to_string(campaign.numRuns()) + " runs)");
+    log(who + "wrote " + logPath + " (" + std::to_string(campaign.numRuns()) + " runs" +
+        (config.savePaths == "none" ? std::string()
+                                    : ", " + std::to_string(paths.written()) + " path files written") +
+        ")");
     return 0;
 }

@@ -7,6 +7,7 @@
 #include "ompl_formation/spaces/FormationSetup.h"
 #include "ompl_formation/spaces/JsonWriter.h"
 #include "ompl_formation/spaces/ProblemFile.h"
+#include "support/CommandLine.h"
 #include "support/PathWriter.h"
 #include "support/ProgressLog.h"
 #include "support/SmoothingStage.h"
@@ -76,36 +77,14 @@ namespace
             "l1|quadratic: the smoother's cost (Eqs. 2.30, 2.35)");
         add("decomposition", po::value(&o.decomposition),
             "joint|spacecraft: one NLP/LP over all spacecraft, or the seed's one per spacecraft swept "
-            "(default: joint for ipopt, spacecraft for slp)");
+            "(default: ipopt joint up to 8 spacecraft and spacecraft above, slp spacecraft)");
         add("out", po::value(&o.out)->default_value(o.out), "output directory");
         add("quiet,q", "print only errors");
-        po::options_description hidden;
-        hidden.add_options()("scenario", po::value(&o.scenario));
-        po::options_description all;
-        all.add(visible).add(hidden);
-        po::positional_options_description positional;
-        positional.add("scenario", 1);
         po::variables_map vm;
-        try
-        {
-            po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
-            po::notify(vm);
-        }
-        catch (const po::error &e)
-        {
-            std::cerr << "formation-plan: " << e.what() << "\n";
-            return 2;
-        }
-        if (vm.count("help"))
-        {
-            std::cout << "Usage: formation-plan SCENARIO.yaml [options]\n\n" << visible;
-            return 0;
-        }
-        if (o.scenario.empty())
-        {
-            std::cerr << "formation-plan: missing SCENARIO.yaml (see --help)\n";
-            return 2;
-        }
+        const apps::CommandLine line("formation-plan", "Usage: formation-plan SCENARIO.yaml [options]\n",
+                                     "SCENARIO.yaml", o.scenario);
+        if (const int code = line.parse(argc, argv, visible, vm); code >= 0)
+            return code;
         for (const char *name :
              {"connector", "step", "angular-step", "ka", "trials", "radius", "max-connector-steps"})
             if (vm.count(name))

@@ -2,3 +2,4 @@
 include(${CMAKE_CURRENT_SOURCE_DIR}/SmootherBenchmark.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/ConnectorBenchmark.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/ProjectionSolverBenchmark.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/CoverageMap.cmake)

@@ -7,10 +7,11 @@
 // quadratic cost. Method "multistart": the best of 5 Ipopt runs from perturbed warm starts (seed --seed), the
 // reference of the 2% goal. Usage: smoother-benchmark [--plan-time S] [--seed N] [--cost
 // l1|quadratic|both]
-//                           [--hessian exact|lbfgs|both] [--methods ipopt,sweep,slp,simplifier,multistart]
-//                           [--trust-region L|inf] [--attitude-trust-region Q]
-//                           [--nodes 8,15,20,30,40,50] [--ipopt-int|--ipopt-num|--ipopt-str NAME=VALUE]...
-//                           SCENARIO.yaml...
+//                           [--hessian exact|lbfgs|both] [--methods
+//                           ipopt,joint,sweep,slp,simplifier,multistart]
+//                           [--trust-region L|inf [--lazy-rows]] [--attitude-trust-region Q]
+//                           [--nodes 8,15,20,30,40,50 [--runs N]] [--ipopt-int|--ipopt-num|--ipopt-str
+//                           NAME=VALUE]... SCENARIO.yaml...
 #include "ompl_formation/planners/ConnectorRRT.h"
 #include "ompl_formation/smoothing/IpoptSmoother.h"
 #include "ompl_formation/smoothing/SlpSmoother.h"
@@ -39,6 +40,7 @@ namespace
     struct Options
     {
         double planTime{30.0};
+        unsigned int runs{1};
         unsigned long seed{1};
         std::vector<CostType> costs{CostType::L1, CostType::Quadratic};
         std::vector<bool> exact{true};
@@ -47,6 +49,7 @@ namespace
         std::vector<std::pair<std::string, int>> ipoptIntegers;
         std::vector<std::pair<std::string, double>> ipoptNumbers;
         double trustRegion{-1.0}, attitudeTrustRegion{-1.0};
+        bool lazyRows{false};
         std::vector<std::pair<std::string, std::string>> ipoptStrings;
         std::vector<std::string> scenarios;
     };
@@ -67,8 +70,12 @@ namespace
                 o.planTime = std::stod(next());
             else if (arg == "--trust-region")
                 o.trustRegion = std::stod(next());
+            else if (arg == "--lazy-rows")
+                o.lazyRows = true;
             else if (arg == "--attitude-trust-region")
                 o.attitudeTrustRegion = std::stod(next());
+            else if (arg == "--runs")
+                o.runs = static_cast<unsigned int>(std::stoul(next()));
             else if (arg == "--seed")
                 o.seed = std::stoul(next());
             else if (arg == "--cost")
@@ -225,18 +232,30 @@ namespace
         return best;
     }
 
-    /** Seed section 2.4 (Figs. 2.13-2.18): Ipopt from no initial guess vs smoothing the plan, against K. */
+    /** Seed section 2.4 (Figs. 2.13-2.18): Ipopt from no initial guess (straight lines, deterministic:
+        one run) vs smoothing the plans of o.runs planner runs (successive seeds from --seed), against
+        K: success ratio, mean time (planning included for the plans) and mean cost of the successes. */
     int nodesComparison(const Options &o)
     {
         std::printf(
-            "| scenario | K | start | status | success | cost | smooth s |\n|---|---|---|---|---|---|---|\n");
+            "| scenario | K | start | success | mean cost of successes | mean s (plan included) |\n"
+            "|---|---|---|---|---|---|\n");
         for (const std::string &file : o.scenarios)
         {
             const Scenario scenario = ScenarioLoader::load(file);
             FormationSetup setup(scenario);
-            ompl::geometric::PathGeometric path(setup.getSpaceInformation());
-            double planTime = 0.0;
-            const bool planned = plan(setup, o.planTime, path, planTime);
+            std::vector<ompl::geometric::PathGeometric> plans;
+            std::vector<double> planTimes;
+            for (unsigned int run = 0; run < o.runs; ++run)
+            {
+                ompl::geometric::PathGeometric path(setup.getSpaceInformation());
+                double planTime = 0.0;
+                if (plan(setup, o.planTime, path, planTime))
+                {
+                    plans.push_back(path);
+                    planTimes.push_back(planTime);
+                }
+            }
             ompl::geometric::PathGeometric straight(setup.getSpaceInformation());
             {
                 ompl::base::ScopedState<> state(setup.getStateSpace());
@@ -247,26 +266,35 @@ namespace
             }
             for (const unsigned int k : o.nodes)
             {
+                // The same horizon T for both starts: the first plan's step count times dt.
                 TimeParameterization tp(setup.getFormationSpace());
                 tp.configure(scenario);
                 tp.setProfile(TimeParameterization::Profile::ParabolicSpeed);
-                const double total = tp.numSteps(planned ? path : straight) * tp.getTimeStep();
+                const double total = tp.numSteps(plans.empty() ? straight : plans.front()) * tp.getTimeStep();
                 tp.setTimeStep(total / k);
                 tp.setTotalTime(total);
                 for (const bool fromPlan : {false, true})
                 {
-                    if (fromPlan && !planned)
-                        continue;
-                    IpoptSmoother smoother(setup);
-                    smoother.setCostType(CostType::Quadratic);
-                    smoother.setTimeLimit(60.0);
-                    const SmoothingResult r = smoother.smooth(tp.compute(fromPlan ? path : straight));
-                    // Success: the optimizer's own trajectory passes the 10x check (no fallback).
-                    const bool success = r.feasible && r.fallback.empty();
-                    std::printf("| %s | %u | %s | %s | %s | %.6g | %.2f |\n", scenario.name.c_str(), k,
-                                fromPlan ? "plan" : "none (straight line)", r.status.c_str(),
-                                success ? "yes" : "no", r.costAfter,
-                                r.smoothingTimeS + (fromPlan ? planTime : 0.0));
+                    const std::size_t runs = fromPlan ? plans.size() : 1;
+                    unsigned int successes = 0;
+                    double seconds = 0.0, cost = 0.0;
+                    for (std::size_t run = 0; run < runs; ++run)
+                    {
+                        IpoptSmoother smoother(setup);
+                        smoother.setCostType(CostType::Quadratic);
+                        smoother.setTimeLimit(60.0);
+                        const SmoothingResult r =
+                            smoother.smooth(tp.compute(fromPlan ? plans[run] : straight));
+                        // Success: the optimizer's own trajectory passes the 10x check (no fallback).
+                        const bool success = r.feasible && r.fallback.empty();
+                        successes += success ? 1 : 0;
+                        cost += success ? r.costAfter : 0.0;
+                        seconds += r.smoothingTimeS + (fromPlan ? planTimes[run] : 0.0);
+                    }
+                    std::printf("| %s | %u | %s | %u/%zu | %s | %.3f |\n", scenario.name.c_str(), k,
+                                fromPlan ? "plan" : "none (straight line)", successes, runs,
+                                successes > 0 ? std::to_string(cost / successes).c_str() : "-",
+                                runs > 0 ? seconds / static_cast<double>(runs) : 0.0);
                     std::fflush(stdout);
                 }
             }
@@ -316,7 +344,8 @@ int main(int argc, char **argv)
                 for (const std::string &method : o.methods)
                     for (const bool exact : o.exact)
                     {
-                        if (method != "ipopt" && !exact)
+                        const bool ipopt = method == "ipopt" || method == "joint" || method == "sweep";
+                        if (!ipopt && !exact)
                             continue;
                         TimeParameterization tp(setup.getFormationSpace());
                         tp.configure(scenario);
@@ -343,8 +372,11 @@ int main(int argc, char **argv)
                                 smoother.setTrustRegion(o.trustRegion);
                             if (o.attitudeTrustRegion > 0.0)
                                 smoother.setAttitudeTrustRegion(o.attitudeTrustRegion);
+                            smoother.setBoxedRounds(!o.lazyRows);
                             if (method == "sweep")
                                 smoother.setDecomposition(IpoptSmoother::Decomposition::PerSpacecraft);
+                            else if (method == "joint")
+                                smoother.setDecomposition(IpoptSmoother::Decomposition::Joint);
                             for (const auto &[option, value] : o.ipoptIntegers)
                                 smoother.setIntegerOption(option, value);
                             for (const auto &[option, value] : o.ipoptNumbers)

@@ -85,6 +85,11 @@ namespace ompl_formation
         unsigned long getIterations() const { return iterations_; }
         /** \brief Extend steps of the connector since clear(). */
         unsigned long getConnectorSteps() const;
+
+        /** \brief A new connector as this planner uses it: the one named by getConnector() with this
+            planner's parameters and constraint model (valid after setup()); for tools that study one
+            connector call, e.g. benchmarks/CoverageMap. */
+        LocalConnectorPtr makeConnector() const;
         /** \brief Seconds spent in the connector since clear(). */
         double getConnectorTime() const { return connectorTime_; }
 
@@ -103,7 +108,6 @@ namespace ompl_formation
         void freeTree(Tree &tree);
         /** \brief A root state of \a tree (non-empty). */
         static const ompl::base::State *firstState(const Tree &tree);
-        LocalConnectorPtr makeConnector() const;
 
         ConstraintModelPtr model_;
         LocalConnectorPtr connector_;

@@ -1,36 +1,109 @@
 #!/usr/bin/python3
-"""Runs benchmark configs with formation-benchmark and turns the logs into one Planner Arena database
-(Debian's ompl_benchmark_statistics) and a Markdown summary, per experiment and planner.
+"""Runs benchmark configs with formation-benchmark and coverage maps with coverage-map, turns the logs
+into one Planner Arena database (Debian's ompl_benchmark_statistics), a Markdown summary per experiment
+and planner, and (with --doc) the generated part of docs/results.md with its figures
+(scripts/write_results.py).
 
     scripts/make_results.py --app build/apps/formation-benchmark --out results benchmarks/configs/*.cfg
     scripts/make_results.py ... --mpirun "mpirun -np 4"     # spread each campaign over 4 ranks
-    scripts/make_results.py --out results --no-run            # only rebuild the database and tables
+    scripts/make_results.py ... --coverage-app build/benchmarks/coverage-map --doc docs/results.md
+    scripts/make_results.py --out results --no-run --doc docs/results.md   # only rebuild db, tables, doc
 
-Logs go to OUT/logs/<config stem>/ (one per rank under MPI), the database to OUT/benchmarks.db and
-the summary to OUT/tables.md. A config whose campaign fails or is interrupted stops the script;
-its finished runs stay in the .partial log, which is not converted."""
+Logs go to OUT/logs/<config stem>/ (one per rank under MPI), coverage maps to OUT/coverage/, the
+database to OUT/benchmarks.db, the summary to OUT/tables.md, and the machine, commit, date and command
+of every campaign and map to OUT/provenance.json (merged, so that campaigns run at different times keep
+their own). A config whose campaign fails or is interrupted stops the script; its finished runs stay in
+the .partial log, which is not converted."""
 import argparse
+import datetime
 import glob
+import json
 import os
+import platform
 import shlex
 import shutil
 import sqlite3
 import subprocess
 import sys
+import time
+
+SOURCE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# The coverage maps of seed section 3.3.1 (Figs. 3.10-3.13: direct and potential), and the random
+# connector with the 8 trials the seed found fastest, as a third map.
+COVERAGE_SCENARIOS = ["obstacle_field_2d", "narrow_passage_2d"]
+COVERAGE_CONNECTORS = [("direct", []), ("potential", []), ("random_t8", ["--param", "trials=8"])]
 
 
-def run_campaigns(args):
+def machine():
+    """lscpu's model name and the number of logical CPUs, the host name and the load at the start."""
+    model = platform.processor() or "unknown"
+    try:
+        for line in subprocess.run(["lscpu"], capture_output=True, text=True).stdout.splitlines():
+            if line.startswith("Model name:"):
+                model = line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return {"cpu": model, "cores": os.cpu_count(), "host": platform.node(),
+            "load": "%.2f" % os.getloadavg()[0]}
+
+
+def commit():
+    """Short HEAD, with "+ uncommitted changes" when the working tree differs from it."""
+    def git(*args):
+        return subprocess.run(["git", "-C", SOURCE] + list(args), capture_output=True, text=True).stdout.strip()
+    head = git("rev-parse", "--short", "HEAD") or "unknown"
+    return head + (" + uncommitted changes" if git("status", "--porcelain", "--untracked-files=no") else "")
+
+
+class Provenance:
+    """OUT/provenance.json: {"campaigns": {stem: record}, "coverage": {name: record}}."""
+
+    def __init__(self, out):
+        self.path = os.path.join(out, "provenance.json")
+        self.data = {"campaigns": {}, "coverage": {}}
+        if os.path.exists(self.path):
+            with open(self.path) as f:
+                self.data.update(json.load(f))
+
+    def run(self, kind, name, command):
+        record = {"command": " ".join(shlex.quote(c) for c in command), "commit": commit(),
+                  "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+                  "machine": machine()}
+        print("+ " + record["command"], flush=True)
+        started = time.time()
+        code = subprocess.run(command).returncode
+        record["seconds"] = round(time.time() - started, 1)
+        if code != 0:
+            sys.exit("make_results: %s %s failed (exit %d)" % (kind, name, code))
+        self.data[kind][name] = record
+        tmp = self.path + ".tmp"
+        with open(tmp, "w") as f:
+            json.dump(self.data, f, indent=1, sort_keys=True)
+        os.replace(tmp, self.path)
+
+
+def run_campaigns(args, provenance):
     for config in args.configs:
         stem = os.path.splitext(os.path.basename(config))[0]
         out = os.path.join(args.out, "logs", stem)
         os.makedirs(out, exist_ok=True)
-        for old in glob.glob(os.path.join(out, "*.log")):
+        for old in glob.glob(os.path.join(out, "*.log")) + glob.glob(os.path.join(out, "*.path")):
             os.remove(old)
         command = shlex.split(args.mpirun) if args.mpirun else []
         command += [args.app, config, "--out", out]
-        print("+ " + " ".join(command), flush=True)
-        if subprocess.run(command).returncode != 0:
-            sys.exit("make_results: campaign %s failed" % config)
+        provenance.run("campaigns", stem, command)
+
+
+def run_coverage(args, provenance):
+    out = os.path.join(args.out, "coverage")
+    os.makedirs(out, exist_ok=True)
+    for scenario in COVERAGE_SCENARIOS:
+        for name, extra in COVERAGE_CONNECTORS:
+            csv = os.path.join(out, "%s_%s.csv" % (scenario, name))
+            command = [args.coverage_app, os.path.relpath(os.path.join(SOURCE, "scenarios", scenario + ".yaml")),
+                       "--connector", name.split("_")[0], "--grid", str(args.coverage_grid),
+                       "--seed", "1", "--out", csv] + extra
+            provenance.run("coverage", "%s_%s" % (scenario, name), command)
 
 
 def build_database(args):
@@ -69,12 +142,28 @@ def main():
     parser.add_argument("--app", default="build/apps/formation-benchmark")
     parser.add_argument("--out", default="results")
     parser.add_argument("--mpirun", default="", help='launcher prefix, e.g. "mpirun -np 4"')
-    parser.add_argument("--no-run", action="store_true", help="only convert the existing logs")
+    parser.add_argument("--coverage-app", default="", help="coverage-map program; without it no maps are run")
+    parser.add_argument("--coverage-grid", type=int, default=141, help="targets per axis of the coverage maps")
+    parser.add_argument("--doc", default="", help="write the generated part of this results page (docs/results.md)")
+    parser.add_argument("--figures", default="", help="figure directory (default: figures/ next to --doc)")
+    parser.add_argument("--no-run", action="store_true", help="only convert the existing logs and maps")
     parser.add_argument("configs", nargs="*")
     args = parser.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    provenance = Provenance(args.out)
     if not args.no_run:
-        run_campaigns(args)
-    write_tables(build_database(args), os.path.join(args.out, "tables.md"))
+        run_campaigns(args, provenance)
+        if args.coverage_app:
+            run_coverage(args, provenance)
+    database = build_database(args)
+    write_tables(database, os.path.join(args.out, "tables.md"))
+    if args.doc:
+        figures = args.figures or os.path.join(os.path.dirname(os.path.abspath(args.doc)), "figures")
+        subprocess.run(["/usr/bin/python3", os.path.join(SOURCE, "scripts", "write_results.py"),
+                        "--db", database, "--provenance", provenance.path,
+                        "--coverage", os.path.join(args.out, "coverage"),
+                        "--seed-results", os.path.join(SOURCE, "benchmarks", "seed_results.json"),
+                        "--doc", args.doc, "--figures", figures], check=True)
 
 
 if __name__ == "__main__":

@@ -29,8 +29,9 @@ namespace ompl_formation
         /** \brief How the NLP is split. */
         enum class Decomposition
         {
-            Joint,         ///< one NLP over every spacecraft (the coupled constraints' exact optimum)
-            PerSpacecraft  ///< the seed's: one NLP per spacecraft, the others fixed, swept in order
+            Joint,          ///< one NLP over every spacecraft (the coupled constraints' exact optimum)
+            PerSpacecraft,  ///< the seed's: one NLP per spacecraft, the others fixed, swept in order
+            Automatic       ///< Joint up to getJointLimit() spacecraft, PerSpacecraft above
         };
 
         /** \brief Smoother for the problem of \a setup. */
@@ -48,10 +49,19 @@ namespace ompl_formation
         /** \brief See setTolerance(). */
         double getTolerance() const { return tolerance_; }
 
-        /** \brief Joint or per-spacecraft NLPs; default Joint. */
+        /** \brief Joint, per-spacecraft or automatic; default Automatic. Measured (docs/smoothing.md,
+            Results): the joint NLP is the fastest up to 8 spacecraft; on 16 the sweeps are 2.4-8x faster
+            at 0-7% more cost, and from 32 on the joint NLP does not finish its first iterations in the
+            time limit (its factorization grows like N^3). */
         void setDecomposition(Decomposition decomposition) { decomposition_ = decomposition; }
         /** \brief See setDecomposition(). */
         Decomposition getDecomposition() const { return decomposition_; }
+        /** \brief The decomposition used for \a numSpacecraft spacecraft (Automatic resolved). */
+        Decomposition decompositionFor(unsigned int numSpacecraft) const;
+        /** \brief Automatic only: the most spacecraft smoothed jointly; default 8. */
+        void setJointLimit(unsigned int spacecraft) { jointLimit_ = spacecraft; }
+        /** \brief See setJointLimit(). */
+        unsigned int getJointLimit() const { return jointLimit_; }
         /** \brief Joint only: the trust region that makes constraint screening safe, length units
             (infinite: one NLP with every constraint at every point). Each round solves the NLP with every
             position coordinate within this of the round's start and every quaternion component within
@@ -67,6 +77,14 @@ namespace ompl_formation
         void setAttitudeTrustRegion(double component);
         /** \brief See setAttitudeTrustRegion(). */
         double getAttitudeTrustRegion() const { return attitudeTrustRegion_; }
+        /** \brief Joint only, with a finite trust region: whether each round bounds the variables by the
+            trust region (true: every left-out constraint provably stays met, a round ends the rounds when
+            its solution is off the box) or only uses it to choose the rows (false: no box; a round ends
+            the rounds when no left-out row is violated at the points, otherwise those rows are added and
+            the next round starts from its solution); default true. */
+        void setBoxedRounds(bool boxed) { boxedRounds_ = boxed; }
+        /** \brief See setBoxedRounds(). */
+        bool getBoxedRounds() const { return boxedRounds_; }
         /** \brief Joint only: the most trust-region rounds; default 20. */
         void setMaxRounds(int rounds);
         /** \brief See setMaxRounds(). */
@@ -133,11 +151,13 @@ namespace ompl_formation
 
       private:
         int maxIterations_{3000};
-        Decomposition decomposition_{Decomposition::Joint};
+        Decomposition decomposition_{Decomposition::Automatic};
+        unsigned int jointLimit_{8};
         int maxSweeps_{50};
         double trustRegion_{std::numeric_limits<double>::infinity()};
         double attitudeTrustRegion_{0.2};
         int maxRounds_{20};
+        bool boxedRounds_{true};
         double sweepTolerance_{1e-4};
         double tolerance_{1e-6};
         double timeLimit_{120.0};

@@ -4,6 +4,7 @@
 #include "ompl_formation/spaces/ConstraintModel.h"
 
 #include <ompl/base/MotionValidator.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 
 #include <atomic>
 
@@ -18,7 +19,10 @@ namespace ompl_formation
         at least half of each constraint's safety gap (true minus safe margin), which makes every step
         at least gap_k / (2 L_k) and the number of checks finite. So a motion accepted here satisfies
         every true constraint at every t in [0, 1]; the end state is also checked for validity (the
-        safe margins). Thread-safe. */
+        safe margins). Where the rate bounds are huge (a line of sight through almost zero distance)
+        the steps are tiny: a motion that needs more than getMaxChecks() points, or that is being
+        checked when the termination condition set by setTerminationCondition() fires, is not certified
+        (reported invalid from the last point reached: conservative). Thread-safe. */
     class FormationMotionValidator : public ompl::base::MotionValidator
     {
       public:
@@ -29,6 +33,20 @@ namespace ompl_formation
 
         bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                          std::pair<ompl::base::State *, double> &lastValid) const override;
+
+        /** \brief Most points checked on one motion before it is declared not certified; default
+            100000 (about 0.1 s for 16 spacecraft). */
+        void setMaxChecks(unsigned long checks);
+        /** \brief See setMaxChecks(). */
+        unsigned long getMaxChecks() const { return maxChecks_; }
+
+        /** \brief A termination condition polled every 256 points of a motion (nullptr: none, the
+            default); while it is true motions are not certified. ConnectorRRT sets its own for the
+            duration of solve() (OMPL's MotionValidator interface has no termination argument). The
+            condition must outlive its use; pass nullptr to clear it. */
+        void setTerminationCondition(const ompl::base::PlannerTerminationCondition *ptc) { ptc_ = ptc; }
+        /** \brief See setTerminationCondition(). */
+        const ompl::base::PlannerTerminationCondition *getTerminationCondition() const { return ptc_; }
 
         /** \brief Number of states evaluated by all checks so far (for profiling and benchmarks). */
         unsigned long getCheckedStateCount() const { return checkedStates_; }
@@ -47,6 +65,8 @@ namespace ompl_formation
                        double *lastGood) const;
 
         ConstraintModelPtr model_;
+        unsigned long maxChecks_{100000};
+        std::atomic<const ompl::base::PlannerTerminationCondition *> ptc_{nullptr};
         mutable std::atomic<unsigned long> checkedStates_{0};
     };
 }  // namespace ompl_formation

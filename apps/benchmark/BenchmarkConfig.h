@@ -41,7 +41,8 @@ namespace ompl_formation::apps
         unsigned int runCount{10};
         /** \brief Log file to write (relative to the working directory); "<name>.log" by default. */
         std::string output;
-        /** \brief "none", "all" or "shortest", as in OMPL.app (accepted; paths are not saved). */
+        /** \brief "none" (default), "all" or "shortest", as in OMPL.app: which solution paths to save
+            next to the log (see SolutionPathSaver). */
         std::string savePaths{"none"};
         /** \brief Seed of the first run; run i uses seed + i. */
         unsigned long seed{1};

@@ -1,5 +1,7 @@
 #include "ompl_formation/planners/ConnectorRRT.h"
 
+#include "ompl_formation/spaces/FormationMotionValidator.h"
+
 #include "ompl_formation/planners/DirectConnector.h"
 #include "ompl_formation/planners/PotentialConnector.h"
 #include "ompl_formation/planners/RandomConnector.h"
@@ -184,6 +186,21 @@ namespace ompl_formation
             return ob::PlannerStatus::INVALID_GOAL;
         if (!sampler_)
             sampler_ = si_->allocStateSampler();
+
+        // OMPL's motion validators take no termination condition: lend ours to the certified one for
+        // this solve, so that a motion with tiny certification steps cannot outlast it.
+        auto *validator = dynamic_cast<FormationMotionValidator *>(si_->getMotionValidator().get());
+        struct Lend
+        {
+            FormationMotionValidator *validator;
+            ~Lend()
+            {
+                if (validator != nullptr)
+                    validator->setTerminationCondition(nullptr);
+            }
+        } lend{validator};
+        if (validator != nullptr)
+            validator->setTerminationCondition(&ptc);
 
         ob::State *alpha = si_->allocState();
         bool startIsA = true;

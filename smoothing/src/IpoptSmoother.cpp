@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
+#include <limits>
 #include <stdexcept>
 
 namespace ompl_formation
@@ -145,6 +147,13 @@ namespace ompl_formation
         maxRounds_ = rounds;
     }
 
+    IpoptSmoother::Decomposition IpoptSmoother::decompositionFor(unsigned int numSpacecraft) const
+    {
+        if (decomposition_ != Decomposition::Automatic)
+            return decomposition_;
+        return numSpacecraft <= jointLimit_ ? Decomposition::Joint : Decomposition::PerSpacecraft;
+    }
+
     void IpoptSmoother::setSweepTolerance(double tolerance)
     {
         if (!(tolerance >= 0.0))
@@ -195,14 +204,19 @@ namespace ompl_formation
                              status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level};
         };
         const unsigned int numSpacecraft = initial.numSpacecraft(), numSteps = initial.numSteps();
-        if (decomposition_ == Decomposition::Joint && !std::isfinite(trustRegion_))
+        const Decomposition decomposition = decompositionFor(numSpacecraft);
+        if (decomposition == Decomposition::Joint && !std::isfinite(trustRegion_))
             return solve(initial, SmootherNlp::Scope::whole(numSpacecraft, numSteps, constraints()),
                          getProgressCallback());
-        if (decomposition_ == Decomposition::Joint)
+        if (decomposition == Decomposition::Joint)
         {
-            // Trust-region rounds with safe screening; iterations are counted across rounds.
+            // Trust-region rounds with safe screening, or rounds of lazily added rows; iterations are
+            // counted across rounds.
             Candidate current{initial, "", 0, false};
             int rounds = 0;
+            std::vector<SmootherNlp::PathRow> kept;  // lazy rows: every row any round kept
+            const auto order = [](const SmootherNlp::PathRow &a, const SmootherNlp::PathRow &b)
+            { return a.step < b.step || (a.step == b.step && a.constraint < b.constraint); };
             while (rounds < maxRounds_ && elapsed() < timeLimit_)
             {
                 ++rounds;
@@ -211,10 +225,18 @@ namespace ompl_formation
                 if (getProgressCallback())
                     progress = [&](int iteration, double cost, double infeasibility)
                     { getProgressCallback()(base + iteration, cost, infeasibility); };
-                Candidate round = solve(current.trajectory,
-                                        SmootherNlp::Scope::screened(current.trajectory, constraints(),
-                                                                     trustRegion_, attitudeTrustRegion_, 0.0),
-                                        std::move(progress));
+                SmootherNlp::Scope scope = SmootherNlp::Scope::screened(
+                    current.trajectory, constraints(), trustRegion_, attitudeTrustRegion_, 0.0);
+                if (!boxedRounds_)
+                {
+                    scope.positionBox = scope.quaternionBox = std::numeric_limits<double>::infinity();
+                    std::vector<SmootherNlp::PathRow> merged;
+                    std::set_union(kept.begin(), kept.end(), scope.rows.begin(), scope.rows.end(),
+                                   std::back_inserter(merged), order);
+                    kept = merged;
+                    scope.rows = std::move(merged);
+                }
+                Candidate round = solve(current.trajectory, std::move(scope), std::move(progress));
                 current.iterations += round.iterations;
                 current.status = round.status;
                 if (!round.converged)
@@ -225,7 +247,21 @@ namespace ompl_formation
                     break;
                 }
                 current.trajectory = std::move(round.trajectory);
-                if (!boxActive)
+                bool done = !boxActive;
+                if (!boxedRounds_)
+                {
+                    // Done when no row left out is violated at the points: a KKT point of the whole NLP.
+                    done = true;
+                    for (unsigned int k = 2; k < numSteps && done; ++k)
+                    {
+                        const FormationSnapshot snapshot = current.trajectory.snapshot(k);
+                        for (unsigned int c = 0; c < constraints().size() && done; ++c)
+                            done = std::binary_search(kept.begin(), kept.end(), SmootherNlp::PathRow{k, c},
+                                                      order) ||
+                                   constraints()[c]->margin(snapshot, ConstraintLimit::Safe) >= 0.0;
+                    }
+                }
+                if (done)
                 {
                     current.converged = true;
                     break;

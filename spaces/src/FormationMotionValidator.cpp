@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 namespace ob = ompl::base;
 
@@ -13,6 +14,13 @@ namespace ompl_formation
                                                        ConstraintModelPtr model)
         : ob::MotionValidator(si), model_(std::move(model))
     {
+    }
+
+    void FormationMotionValidator::setMaxChecks(unsigned long checks)
+    {
+        if (checks == 0)
+            throw std::invalid_argument("FormationMotionValidator: at least one check per motion is needed");
+        maxChecks_ = checks;
     }
 
     double FormationMotionValidator::certify(const ob::State *s1, const ob::State *s2, ob::State *work,
@@ -30,10 +38,13 @@ namespace ompl_formation
             safe[c] = model_->safetyGap(c) + 1e-12;  // true margin at which the safe one is >= 0
         }
         const ob::StateSpacePtr &space = si_->getStateSpace();
+        const ob::PlannerTerminationCondition *ptc = ptc_.load();
         double t = 0.0;
         const ob::State *current = s1;
-        while (true)
+        for (unsigned long checks = 1;; ++checks)
         {
+            if (checks > maxChecks_ || (checks % 256 == 0 && ptc != nullptr && (*ptc)()))
+                return t;
             model_->margins(current, ConstraintLimit::True, margins);
             ++checkedStates_;
             double step = std::numeric_limits<double>::infinity();

@@ -1,6 +1,8 @@
 # formation-benchmark (issue 5): config parsing (Catch2), and app-level campaigns checked through
 # Debian's ompl_benchmark_statistics (CheckCampaign.py): a smoke run, an interrupted run, bad
-# parameters and, if the build has MPI and mpirun exists, a 2-rank against a 1-rank campaign.
+# parameters, saved paths and, if the build has MPI and mpirun exists, a 2-rank against a 1-rank campaign.
+# The results page generator on a tiny database (CheckResults.py) and coverage-map on a tiny grid
+# (CheckCoverageMap.py).
 formation_add_test(test_benchmark_config BenchmarkConfigTest.cpp)
 target_link_libraries(test_benchmark_config PRIVATE formation_benchmark_support)
 
@@ -8,7 +10,7 @@ find_program(FORMATION_MPIRUN NAMES mpirun mpiexec)
 set(_check /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/CheckCampaign.py
     --app $<TARGET_FILE:formation-benchmark> --source ${PROJECT_SOURCE_DIR}
     --work ${CMAKE_CURRENT_BINARY_DIR})
-foreach(_case smoke interrupt badparam)
+foreach(_case smoke interrupt badparam savepaths)
   add_test(NAME test_benchmark_${_case} COMMAND ${_check} ${_case})
   set_tests_properties(test_benchmark_${_case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 endforeach()
@@ -16,3 +18,10 @@ if(FORMATION_MPIRUN)
   add_test(NAME test_benchmark_mpi COMMAND ${_check} --mpirun ${FORMATION_MPIRUN} mpi)
   set_tests_properties(test_benchmark_mpi PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 endif()
+
+add_test(NAME test_results_script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/CheckResults.py
+         --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(test_results_script PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+add_test(NAME test_coverage_map COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/CheckCoverageMap.py
+         --app $<TARGET_FILE:coverage-map> --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(test_coverage_map PROPERTIES TIMEOUT 60)

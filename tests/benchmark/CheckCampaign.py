@@ -3,6 +3,7 @@
 which turns OMPL logs into the SQLite database Planner Arena loads.
 
 Cases: smoke (ci_smoke.cfg gives a whole log whose database has every run with its seed),
+savepaths (save_paths = all and shortest write OMPL's path files, checked against the log),
 interrupt (SIGINT leaves no final log, and a .partial the converter reads), badparam (bad planner
 parameters are errors naming FILE:LINE, exit 2), mpi (a 2-rank campaign has the same per-run
 solved flags and iteration counts as a 1-rank one with the same seeds). Exit 77 = skipped."""
@@ -53,10 +54,12 @@ def runs_of(db):
     return table
 
 
-def write_config(path, source, runs, time_limit, planner_lines):
+def write_config(path, source, runs, time_limit, planner_lines, save_paths="none"):
     with open(path, "w") as f:
         f.write("[problem]\nscenario = %s/scenarios/narrow_passage_2d.yaml\n" % source)
         f.write("[benchmark]\ntime_limit = %s\nrun_count = %d\nseed = 5\n" % (time_limit, runs))
+        if save_paths != "none":  # a line only when asked for: badparam's errors name fixed line numbers
+            f.write("save_paths = %s\n" % save_paths)
         f.write("[planner]\n" + "".join(line + "\n" for line in planner_lines))
 
 
@@ -130,6 +133,49 @@ def badparam(args, work):
     print("OK: bad parameters, values and planners are exit-2 errors naming FILE:LINE")
 
 
+def read_path(path):
+    """A PathGeometric::printAsMatrix file: one state per line."""
+    with open(path) as f:
+        return [[float(v) for v in line.split()] for line in f if line.strip()]
+
+
+def savepaths(args, work):
+    """save_paths = all writes one file per run, starting at the start and ending at the goal;
+    save_paths = shortest one file per planner, the shortest exact solution of its runs."""
+    planners = ["potential = connectorrrt", "potential.connector = potential", "rrtconnect="]
+    for mode in ("all", "shortest"):
+        directory = os.path.join(work, mode)
+        shutil.rmtree(directory, ignore_errors=True)
+        config = os.path.join(work, mode + ".cfg")
+        write_config(config, args.source, 3, 5.0, planners, mode)
+        result = run_app(args, [args.app, config, "--out", directory, "--quiet"])
+        if result.returncode != 0:
+            fail("save_paths = %s: exit %d\n%s" % (mode, result.returncode, result.stderr))
+        files = sorted(f for f in os.listdir(directory) if f.endswith(".path"))
+        expected = (["%s.%s.seed%d.path" % (mode, p, s) for p in ("ConnectorRRT_potential", "RRTConnect")
+                     for s in (5, 6, 7)] if mode == "all" else
+                    ["%s.%s.shortest.path" % (mode, p) for p in ("ConnectorRRT_potential", "RRTConnect")])
+        if files != sorted(expected):
+            fail("save_paths = %s: expected %s, got %s" % (mode, sorted(expected), files))
+        lengths = {}
+        for name in files:
+            states = read_path(os.path.join(directory, name))
+            if len(states) < 2 or states[0] != [0.0, 0.0] or states[-1] != [1.0, 1.0]:
+                fail("%s: expected a path from (0, 0) to (1, 1), got %s" % (name, states[:1] + states[-1:]))
+            lengths[name.split(".")[1]] = sum(((a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2) ** 0.5
+                                             for a, b in zip(states, states[1:]))
+        if mode == "shortest":
+            db = to_database([os.path.join(directory, mode + ".log")], os.path.join(work, "shortest.db"))
+            for planner, length in lengths.items():
+                best = db.execute("SELECT MIN(r.solution_length) FROM runs r JOIN plannerConfigs p ON "
+                                  "r.plannerid = p.id WHERE p.name = ? AND r.solved = 1",
+                                  ("geometric_" + planner,)).fetchone()[0]
+                # The log keeps 6 significant digits.
+                if best is None or abs(best - length) > 1e-5 * max(1.0, best):
+                    fail("%s: saved path of length %s, shortest run in the log %s" % (planner, length, best))
+    print("OK: save_paths = all wrote one path per run, shortest the shortest run's path per planner")
+
+
 def mpi(args, work):
     converter()
     config = os.path.join(work, "ranks.cfg")
@@ -161,7 +207,7 @@ def main():
     parser.add_argument("--source", required=True)
     parser.add_argument("--work", required=True)
     parser.add_argument("--mpirun", default="mpirun")
-    parser.add_argument("case", choices=["smoke", "interrupt", "badparam", "mpi"])
+    parser.add_argument("case", choices=["smoke", "interrupt", "badparam", "savepaths", "mpi"])
     args = parser.parse_args()
     work = os.path.join(args.work, args.case)
     os.makedirs(work, exist_ok=True)

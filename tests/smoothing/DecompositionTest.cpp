@@ -114,3 +114,20 @@ TEST_CASE(
     CHECK(moved <= box * (1.0 + 1e-6));
     CHECK(moved >= 0.5 * box);  // the box was the binding limit: one round cannot reach the optimum
 }
+
+TEST_CASE("Automatic decomposition: joint up to the joint limit, per spacecraft above", "[smoothing]")
+{
+    FormationSetup setup(smoothing_test::scenario("coupled_maneuver"));
+    IpoptSmoother smoother(setup);
+    using D = IpoptSmoother::Decomposition;
+    CHECK(smoother.getDecomposition() == D::Automatic);
+    CHECK(smoother.getJointLimit() == 8);
+    CHECK(smoother.decompositionFor(8) == D::Joint);
+    CHECK(smoother.decompositionFor(9) == D::PerSpacecraft);
+    smoother.setJointLimit(2);
+    CHECK(smoother.decompositionFor(3) == D::PerSpacecraft);
+    smoother.setDecomposition(D::Joint);
+    CHECK(smoother.decompositionFor(64) == D::Joint);
+    smoother.setDecomposition(D::PerSpacecraft);
+    CHECK(smoother.decompositionFor(1) == D::PerSpacecraft);
+}

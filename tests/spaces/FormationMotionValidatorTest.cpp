@@ -143,3 +143,51 @@ TEST_CASE("certified motions never violate a constraint (random formations)", "[
     CHECK(accepted >= 40);
     CHECK(certified.getCheckedStateCount() > 0);
 }
+
+TEST_CASE("a motion needing more points than the limit, or checked after termination, is not certified",
+          "[motion]")
+{
+    // One spacecraft turns 170 deg about z with its body vector 45 deg off z, inside a cone about z
+    // whose true margin stays 0.003 (in cosine) all the way, just above the safe limit (gap 0.0028):
+    // valid, but every certified step is short.
+    const double tilt = 45 * deg, half = std::acos(std::cos(tilt) - 0.003);
+    auto p = makeProblem(1, {std::make_shared<AbsolutePointingConstraint>(
+                                0, Eigen::Vector3d(std::sin(tilt), 0.0, std::cos(tilt)),
+                                Eigen::Vector3d::UnitZ(), half, ConeSense::StayInside, 0.005, "cone")});
+    ob::ScopedState<> a(p.space), b(p.space);
+    p.space->setPosition(a.get(), 0, Eigen::Vector3d::Zero());
+    p.space->setPosition(b.get(), 0, Eigen::Vector3d::Zero());
+    p.space->setAttitude(a.get(), 0, Eigen::Quaterniond::Identity());
+    p.space->setAttitude(b.get(), 0,
+                         Eigen::Quaterniond(Eigen::AngleAxisd(170 * deg, Eigen::Vector3d::UnitZ())));
+    REQUIRE(p.si->isValid(a.get()));
+    REQUIRE(p.si->isValid(b.get()));
+
+    FormationMotionValidator certified(p.si, p.model);
+    REQUIRE(certified.checkMotion(a.get(), b.get()));
+    const unsigned long points = certified.getCheckedStateCount();
+    INFO(points << " points");
+    REQUIRE(points > 256);  // enough for the termination condition to be polled
+
+    certified.setMaxChecks(points);
+    CHECK(certified.checkMotion(a.get(), b.get()));
+    certified.setMaxChecks(points - 1);
+    CHECK_FALSE(certified.checkMotion(a.get(), b.get()));
+    CHECK_THROWS_AS(certified.setMaxChecks(0), std::invalid_argument);
+    certified.setMaxChecks(100000);
+
+    const ob::PlannerTerminationCondition stop = ob::plannerAlwaysTerminatingCondition();
+    const ob::PlannerTerminationCondition go = ob::plannerNonTerminatingCondition();
+    certified.setTerminationCondition(&stop);
+    const unsigned long before = certified.getCheckedStateCount();
+    std::pair<ob::State *, double> last(p.si->allocState(), -1.0);
+    CHECK_FALSE(certified.checkMotion(a.get(), b.get(), last));
+    CHECK(certified.getCheckedStateCount() - before == 255);  // stopped at the first poll
+    CHECK(last.second >= 0.0);
+    CHECK(p.si->isValid(last.first));
+    p.si->freeState(last.first);
+    certified.setTerminationCondition(&go);
+    CHECK(certified.checkMotion(a.get(), b.get()));
+    certified.setTerminationCondition(nullptr);
+    CHECK(certified.checkMotion(a.get(), b.get()));
+}

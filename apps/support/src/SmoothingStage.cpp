@@ -19,16 +19,28 @@ namespace ompl_formation::apps
         constexpr double dynamicsTolerance = 1e-6;
 
         /** Sets \a smoother's decomposition from \a choice ("joint", "spacecraft", or "" for its default)
-            and writes back into \a choice the one it uses. Both smoothers name theirs alike. */
-        template <typename SmootherType>
-        std::unique_ptr<SmootherType> withDecomposition(std::unique_ptr<SmootherType> smoother,
-                                                        std::string &choice)
+            and writes back into \a choice the one it uses for \a numSpacecraft. */
+        std::unique_ptr<Smoother> withDecomposition(std::unique_ptr<SlpSmoother> smoother,
+                                                    std::string &choice, unsigned int)
         {
-            using Decomposition = typename SmootherType::Decomposition;
+            using Decomposition = SlpSmoother::Decomposition;
             if (!choice.empty())
                 smoother->setDecomposition(choice == "spacecraft" ? Decomposition::PerSpacecraft
                                                                   : Decomposition::Joint);
             choice = smoother->getDecomposition() == Decomposition::Joint ? "joint" : "spacecraft";
+            return smoother;
+        }
+
+        /** See the SlpSmoother overload; Ipopt's default (Automatic) depends on \a numSpacecraft. */
+        std::unique_ptr<Smoother> withDecomposition(std::unique_ptr<IpoptSmoother> smoother,
+                                                    std::string &choice, unsigned int numSpacecraft)
+        {
+            using Decomposition = IpoptSmoother::Decomposition;
+            if (!choice.empty())
+                smoother->setDecomposition(choice == "spacecraft" ? Decomposition::PerSpacecraft
+                                                                  : Decomposition::Joint);
+            choice =
+                smoother->decompositionFor(numSpacecraft) == Decomposition::Joint ? "joint" : "spacecraft";
             return smoother;
         }
     }  // namespace
@@ -82,9 +94,11 @@ namespace ompl_formation::apps
         {
             std::unique_ptr<Smoother> smoother;
             if (smoother_ == "slp")
-                smoother = withDecomposition(std::make_unique<SlpSmoother>(setup), decomposition_);
+                smoother = withDecomposition(std::make_unique<SlpSmoother>(setup), decomposition_,
+                                             initial.numSpacecraft());
             else
-                smoother = withDecomposition(std::make_unique<IpoptSmoother>(setup), decomposition_);
+                smoother = withDecomposition(std::make_unique<IpoptSmoother>(setup), decomposition_,
+                                             initial.numSpacecraft());
             smoother->setCostType(cost_);
             smoother->setProgressCallback(
                 [this, &log](int iteration, double cost, double infeasibility)

@@ -1,0 +1,173 @@
+#!/usr/bin/python3
+"""Checks scripts/write_results.py on a tiny hand-made database (the subset of the schema that Debian's
+ompl_benchmark_statistics writes and the script reads) and tiny coverage maps: the generated Markdown
+has the expected rows and numbers, the findings follow from the numbers, the text outside the
+generated markers is kept byte for byte, a second run gives the same page, and bad markers are an
+error. Exit 77 = skipped (no matplotlib for /usr/bin/python3)."""
+import argparse
+import os
+import shutil
+import sqlite3
+import subprocess
+import sys
+
+SKIP = 77
+
+
+def fail(message):
+    print("FAIL: " + message)
+    sys.exit(1)
+
+
+# experiment -> planner -> [(solved, iterations, time, length)]
+RUNS = {
+    "three_spacecraft": {
+        "geometric_ConnectorRRT_direct": [(1, 100, 1.0, 5.0), (1, 200, 2.0, 5.0), (1, 600, 3.0, 5.0)],
+        "geometric_ConnectorRRT_potential": [(1, 1, 0.01, 4.0), (1, 1, 0.02, 4.0), (1, 2, 0.03, 4.0)]},
+    "formation_rotation": {
+        "geometric_ConnectorRRT_direct": [(1, 1, 0.5, 3.0)],
+        "geometric_ConnectorRRT_potential": [(1, 1, 0.5, 3.0)]},
+    "crossing_8": {
+        "geometric_ConnectorRRT_direct": [(0, 5000, 60.0, None), (0, 5100, 60.0, None)],
+        "geometric_ConnectorRRT_potential": [(1, 1, 0.5, 9.0), (1, 1, 0.7, 9.0)]},
+    "connectors_2d_obstacle_field": {
+        "geometric_ConnectorRRT_direct": [(1, 10, 0.01, 2.0)],
+        "geometric_ConnectorRRT_potential": [(1, 2, 0.02, 1.8)],
+        "geometric_ConnectorRRT_random_t1": [(1, 6, 0.01, 2.5)],
+        "geometric_ConnectorRRT_random_t8": [(1, 3, 0.015, 2.0)]},
+    "connectors_2d_narrow_passage": {
+        "geometric_ConnectorRRT_direct": [(1, 1000, 1.0, 3.5)],
+        "geometric_ConnectorRRT_potential": [(1, 4, 0.03, 3.2)],
+        "geometric_ConnectorRRT_random_t1": [(1, 40, 0.05, 4.0)],
+        "geometric_ConnectorRRT_random_t8": [(1, 8, 0.02, 3.3)],
+        "geometric_ConnectorRRT_random_t64": [(1, 5, 0.04, 3.2)]},
+}
+
+# coverage map name -> (valid, start_reached, goal_reached) of the 2 x 2 grid, row by row
+COVERAGE = {"narrow_passage_2d_direct": [(1, 1, 0), (0, 0, 0), (1, 0, 1), (1, 0, 0)],
+            "narrow_passage_2d_potential": [(1, 1, 1), (0, 0, 0), (1, 1, 1), (1, 1, 1)]}
+
+ABSENT = ["| Rotation of star (3.4.8), 8 s/c = `star_rotation_8` | direct |"]
+
+EXPECTED = [
+    "| 3 s/c (3.4.1) = `three_spacecraft` | direct | 336 | 652 | 3/3 | 200 | 300 | 2 | 2 |",
+    "| 3 s/c (3.4.1) = `three_spacecraft` | potential | 2 | 3 | 3/3 | 1 | 1.3 | 0.02 | 0.02 |",
+    "| 4 s/c rotation (3.4.3) = `formation_rotation` | direct | 51 | 27 | 1/1 | 1 | 1 | 0.5 | 0.5 |",
+    "| 4 s/c shape change (3.4.2) = `formation_shape_change` | potential | 1 | 3 | not run | – | – | – | – |",
+    "| Crossing at center (3.4.7), 8 s/c = `crossing_8` | direct | – | – | 0/2 | – | – | – | – |",
+    "| Crossing at center (3.4.7), 8 s/c = `crossing_8` | potential | 3 | 29 | 2/2 | 1 | 1 | 0.6 | 0.6 |",
+    "| direct | 1/1 | 1000 | 1000 | 1 | 1 | – | 3.5 |",
+    "| random_t64 | 1/1 | 5 | 5 | 0.04 | 0.04 | – | 3.2 |",
+    "| `narrow_passage_2d` | direct | 2x2 | 3 | 33% | 33% | 0% | 67% | 7 |",
+    "| `narrow_passage_2d` | potential | 2x2 | 3 | 100% | 100% | 100% | 100% | 7 |",
+    "- *New connectors need far fewer iterations* (at least 2x fewer than direct) — **partly shown** (4 of 5; "
+    "not on `formation_rotation`).",
+    "`three_spacecraft` 300/1.3 = 225x",
+    "the direct connector solved no run of `crossing_8`",
+    "- *On Example B the direct connector's iterations and time explode while the potential one's do not* (rule: "
+    "direct's growth from A to B at least 10x, and 3x the potential one's, in iterations and in time) — **shown**. "
+    "From A to B the direct connector's mean iterations grow 100x (10 to 1000)",
+    "- *The random connector approaches the potential one as trials grow* (Example B (narrow passage)) — "
+    "**shown**. Mean iterations of random over potential (4): 1 trials 10x, 8 trials 2x, 64 trials 1.25x.",
+    "- *One potential call covers far more than one direct call* (Example B (narrow passage)) — **shown**.",
+    "- *Table 3.1: the potential connector solves the problems more than 100 times faster than the direct one* "
+    "— **partly shown** (1 of 2; not on `formation_rotation`). Mean time of direct over potential: "
+    "`three_spacecraft` 100x, `formation_rotation` 1x (seed: 217x, 301x, 13.5x, 164x)",
+    "- *Mean time, Example A (obstacle field): the new connectors are not faster than direct on A, potential the "
+    "slowest* (seed Fig. 3.5(b)) — **shown**. Direct 0.01 s, potential 0.02 s, fastest random 1 trials 0.01 s",
+    "![Coverage maps, Example B (narrow passage)](figures/coverage_narrow_passage_2d.png)",
+]
+
+BEFORE = "# Results\n\nHand-written part before, with trailing spaces   \n\n## Smoother (issue 4)\nkept.\n\n"
+AFTER = "\n## Multi-phase optimal control\nhand-written part after.\n"
+STALE = ("<!-- BEGIN GENERATED by scripts/write_results.py -->\nstale generated text\n"
+         "<!-- END GENERATED by scripts/write_results.py -->\n")
+
+
+def make_database(path):
+    db = sqlite3.connect(path)
+    db.execute("CREATE TABLE experiments (id INTEGER PRIMARY KEY, name VARCHAR(512), totaltime REAL, "
+               "timelimit REAL, memorylimit REAL, runcount INTEGER, hostname VARCHAR(1024), date DATETIME)")
+    db.execute("CREATE TABLE plannerConfigs (id INTEGER PRIMARY KEY, name VARCHAR(512) NOT NULL, settings TEXT)")
+    db.execute("CREATE TABLE runs (id INTEGER PRIMARY KEY, experimentid INTEGER, plannerid INTEGER, "
+               "solved BOOLEAN, iterations INTEGER, time REAL, solution_length REAL, seed INTEGER)")
+    planners = {}
+    for e, (experiment, by_planner) in enumerate(RUNS.items(), 1):
+        db.execute("INSERT INTO experiments VALUES (?, ?, 1.0, 60, 4096, 3, 'testhost', '2026-01-01')",
+                   (e, experiment))
+        for planner, runs in by_planner.items():
+            pid = planners.setdefault(planner, len(planners) + 1)
+            if pid == len(planners):
+                db.execute("INSERT OR IGNORE INTO plannerConfigs VALUES (?, ?, '')", (pid, planner))
+            for seed, (solved, iterations, seconds, length) in enumerate(runs, 1):
+                db.execute("INSERT INTO runs (experimentid, plannerid, solved, iterations, time, solution_length, "
+                           "seed) VALUES (?, ?, ?, ?, ?, ?, ?)", (e, pid, solved, iterations, seconds, length, seed))
+    db.commit()
+
+
+def make_coverage(directory, source):
+    os.makedirs(directory, exist_ok=True)
+    for name, cells in COVERAGE.items():
+        with open(os.path.join(directory, name + ".csv"), "w") as f:
+            f.write("# scenario: %s/scenarios/narrow_passage_2d.yaml\n# grid: 2x2\n# seed: 7\n" % source)
+            f.write("i,j,x,y,valid,start_reached,start_stop_x,start_stop_y,start_states,"
+                    "goal_reached,goal_stop_x,goal_stop_y,goal_states\n")
+            for k, (valid, start, goal) in enumerate(cells):
+                i, j = k % 2, k // 2
+                f.write("%d,%d,%g,%g,%d,%d,0,0,1,%d,1,1,1\n" % (i, j, -0.2 + 1.4 * i, -0.2 + 1.4 * j, valid, start,
+                                                             goal))
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--source", required=True)
+    parser.add_argument("--work", required=True)
+    args = parser.parse_args()
+    if subprocess.run(["/usr/bin/python3", "-c", "import matplotlib"], capture_output=True).returncode != 0:
+        print("SKIP: /usr/bin/python3 has no matplotlib (Debian package python3-matplotlib)")
+        sys.exit(SKIP)
+    work = os.path.join(args.work, "results_script")
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(os.path.join(work, "docs"))
+    database = os.path.join(work, "tiny.db")
+    make_database(database)
+    make_coverage(os.path.join(work, "coverage"), args.source)
+    doc = os.path.join(work, "docs", "results.md")
+    with open(doc, "w") as f:
+        f.write(BEFORE + STALE + AFTER)
+    command = ["/usr/bin/python3", os.path.join(args.source, "scripts", "write_results.py"), "--db", database,
+               "--coverage", os.path.join(work, "coverage"),
+               "--seed-results", os.path.join(args.source, "benchmarks", "seed_results.json"),
+               "--doc", doc, "--figures", os.path.join(work, "docs", "figures")]
+    result = subprocess.run(command, capture_output=True, text=True)
+    if result.returncode != 0:
+        fail("write_results.py exit %d\n%s%s" % (result.returncode, result.stdout, result.stderr))
+    text = open(doc).read()
+    if not text.startswith(BEFORE) or not text.endswith(AFTER):
+        fail("the hand-written text outside the markers changed:\n" + text[:400] + "\n...\n" + text[-200:])
+    if "stale generated text" in text:
+        fail("the old generated block was not replaced")
+    for line in EXPECTED:
+        if line not in text:
+            fail("expected in the generated page:\n  %s\ngot:\n%s" % (line, text))
+    for line in ABSENT:
+        if line in text:
+            fail("a row neither the seed nor the database has: " + line)
+    for figure in ("study_2d_narrow_passage_2d.png", "study_2d_obstacle_field_2d.png",
+                   "time_hist_narrow_passage_2d.png", "coverage_narrow_passage_2d.png"):
+        path = os.path.join(work, "docs", "figures", figure)
+        if not os.path.exists(path) or open(path, "rb").read(8) != b"\x89PNG\r\n\x1a\n":
+            fail("missing or not a PNG: " + path)
+    if subprocess.run(command, capture_output=True).returncode != 0 or open(doc).read() != text:
+        fail("a second run changed the page")
+    with open(doc, "w") as f:
+        f.write(BEFORE + STALE + STALE)
+    result = subprocess.run(command, capture_output=True, text=True)
+    if result.returncode == 0 or "BEGIN on lines" not in result.stderr:
+        fail("two generated blocks: expected an error naming the lines, got exit %d\n%s" % (result.returncode,
+                                                                                         result.stderr))
+    print("OK: %d expected rows and findings in the generated page; hand-written text kept" % len(EXPECTED))
+
+
+if __name__ == "__main__":
+    main()
