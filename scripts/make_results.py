@@ -65,17 +65,25 @@ class Provenance:
             with open(self.path) as f:
                 self.data.update(json.load(f))
 
-    def run(self, kind, name, command):
+    def run(self, kind, name, command, stdout=None):
+        """Runs \a command, recording it under \a kind / \a name; with \a stdout, its standard output goes
+        to that file (through a .partial file renamed only on success)."""
         record = {"command": " ".join(shlex.quote(c) for c in command), "commit": commit(),
                   "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
                   "machine": machine()}
         print("+ " + record["command"], flush=True)
         started = time.time()
-        code = subprocess.run(command).returncode
+        if stdout is None:
+            code = subprocess.run(command).returncode
+        else:
+            with open(stdout + ".partial", "w") as f:
+                code = subprocess.run(command, stdout=f).returncode
+            if code == 0:
+                os.replace(stdout + ".partial", stdout)
         record["seconds"] = round(time.time() - started, 1)
         if code != 0:
             sys.exit("make_results: %s %s failed (exit %d)" % (kind, name, code))
-        self.data[kind][name] = record
+        self.data.setdefault(kind, {})[name] = record
         tmp = self.path + ".tmp"
         with open(tmp, "w") as f:
             json.dump(self.data, f, indent=1, sort_keys=True)
@@ -104,6 +112,38 @@ def run_coverage(args, provenance):
                        "--connector", name.split("_")[0], "--grid", str(args.coverage_grid),
                        "--seed", "1", "--out", csv] + extra
             provenance.run("coverage", "%s_%s" % (scenario, name), command)
+
+
+def smoother_studies(path):
+    """The studies of \a path: (name, title, arguments) per line "NAME | TITLE | ARGUMENTS"."""
+    studies = []
+    with open(path) as f:
+        for number, line in enumerate(f, 1):
+            line = line.strip()
+            if not line or line.startswith("#"):
+                continue
+            parts = [p.strip() for p in line.split("|")]
+            if len(parts) != 3 or not parts[0] or not parts[2]:
+                sys.exit("%s:%d: expected NAME | TITLE | ARGUMENTS" % (path, number))
+            studies.append((parts[0], parts[1], shlex.split(parts[2])))
+    return studies
+
+
+def run_smoother(args, provenance):
+    out = os.path.join(args.out, "smoother")
+    os.makedirs(out, exist_ok=True)
+    # Merged like the provenance, so that rerunning some studies keeps the others.
+    titles_path = os.path.join(out, "titles.json")
+    titles = {}
+    if os.path.exists(titles_path):
+        with open(titles_path) as f:
+            titles = json.load(f)
+    for name, title, arguments in smoother_studies(args.smoother_studies):
+        provenance.run("smoother", name, [args.smoother_app] + arguments, stdout=os.path.join(out, name + ".md"))
+        titles[name] = title
+        with open(titles_path + ".tmp", "w") as f:
+            json.dump(titles, f, indent=1)
+        os.replace(titles_path + ".tmp", titles_path)
 
 
 def build_database(args):
@@ -144,6 +184,9 @@ def main():
     parser.add_argument("--mpirun", default="", help='launcher prefix, e.g. "mpirun -np 4"')
     parser.add_argument("--coverage-app", default="", help="coverage-map program; without it no maps are run")
     parser.add_argument("--coverage-grid", type=int, default=141, help="targets per axis of the coverage maps")
+    parser.add_argument("--smoother-app", default="", help="smoother-benchmark; without it no smoother study is run")
+    parser.add_argument("--smoother-studies", default=os.path.join(SOURCE, "benchmarks", "configs", "smoother_studies.txt"),
+                        help="the smoother studies, one smoother-benchmark run per line")
     parser.add_argument("--doc", default="", help="write the generated part of this results page (docs/results.md)")
     parser.add_argument("--figures", default="", help="figure directory (default: figures/ next to --doc)")
     parser.add_argument("--no-run", action="store_true", help="only convert the existing logs and maps")
@@ -155,6 +198,8 @@ def main():
         run_campaigns(args, provenance)
         if args.coverage_app:
             run_coverage(args, provenance)
+        if args.smoother_app:
+            run_smoother(args, provenance)
     database = build_database(args)
     write_tables(database, os.path.join(args.out, "tables.md"))
     if args.doc:
@@ -162,6 +207,7 @@ def main():
         subprocess.run(["/usr/bin/python3", os.path.join(SOURCE, "scripts", "write_results.py"),
                         "--db", database, "--provenance", provenance.path,
                         "--coverage", os.path.join(args.out, "coverage"),
+                        "--smoother", os.path.join(args.out, "smoother"),
                         "--seed-results", os.path.join(SOURCE, "benchmarks", "seed_results.json"),
                         "--doc", args.doc, "--figures", figures], check=True)
 

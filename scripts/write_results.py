@@ -605,6 +605,33 @@ class Writer:
         out.append("")
         return out
 
+    # Smoother studies (issue 4) ---------------------------------------------------------------------
+    def smoother_section(self):
+        directory = self.args.smoother
+        titles_path = os.path.join(directory, "titles.json") if directory else ""
+        if not titles_path or not os.path.exists(titles_path):
+            return []
+        with open(titles_path) as f:
+            titles = json.load(f)
+        records = self.provenance.get("smoother", {})
+        out = ["## Smoother studies (issue 4)", "",
+               "The tables of `smoother-benchmark` (benchmarks/SmootherBenchmark.cpp), one per line of "
+               "`benchmarks/configs/smoother_studies.txt`, as the program printed them; what they show is "
+               "discussed in docs/smoothing.md (Results). Columns: \"before\"/\"after\" the cost of the "
+               "time-parameterized plan and of the returned trajectory, \"after/bound\" its ratio to "
+               "`cost_lower_bound`, \"smooth s\" the smoothing time, \"feasible\" the 10x check.", ""]
+        for name, title in titles.items():
+            table_path = os.path.join(directory, name + ".md")
+            if not os.path.exists(table_path):
+                continue
+            out += ["### %s (`%s`)" % (title, name), ""]
+            with open(table_path) as f:
+                out += [line.rstrip("\n") for line in f if line.startswith("|")]
+            out.append("")
+            out += provenance_lines([records[name]] if name in records else [], table_path)
+            out.append("")
+        return out
+
     def block(self):
         total = sum(s.n for e in self.experiments.values() for s in e["planners"].values())
         out = [BEGIN, "", "## Benchmark campaigns through OMPL's harness (issue 5)", ""]
@@ -626,6 +653,7 @@ class Writer:
         for scenario, spec in self.seed["study_2d"]["examples"].items():
             out += self.study(scenario, spec)
         out += self.coverage_section()
+        out += self.smoother_section()
         out.append(END)
         return "\n".join(out) + "\n"
 
@@ -648,6 +676,7 @@ def main():
     parser.add_argument("--db", required=True)
     parser.add_argument("--provenance", default="")
     parser.add_argument("--coverage", default="")
+    parser.add_argument("--smoother", default="", help="results/smoother: the smoother studies' tables")
     parser.add_argument("--seed-results", required=True)
     parser.add_argument("--doc", required=True)
     parser.add_argument("--figures", required=True)

@@ -31,7 +31,7 @@ namespace ompl_formation
         {
             Joint,          ///< one NLP over every spacecraft (the coupled constraints' exact optimum)
             PerSpacecraft,  ///< the seed's: one NLP per spacecraft, the others fixed, swept in order
-            Automatic       ///< Joint up to getJointLimit() spacecraft, PerSpacecraft above
+            Automatic       ///< by size: see setDecomposition()
         };
 
         /** \brief Smoother for the problem of \a setup. */
@@ -49,16 +49,28 @@ namespace ompl_formation
         /** \brief See setTolerance(). */
         double getTolerance() const { return tolerance_; }
 
-        /** \brief Joint, per-spacecraft or automatic; default Automatic. Measured (docs/smoothing.md,
-            Results): the joint NLP is the fastest up to 8 spacecraft; on 16 the sweeps are 2.4-8x faster
-            at 0-7% more cost, and from 32 on the joint NLP does not finish its first iterations in the
-            time limit (its factorization grows like N^3). */
+        /** \brief Joint, per-spacecraft or automatic; default Automatic, which takes, by the measurements
+            of docs/smoothing.md (Results): up to getScreeningLimit() spacecraft (8) the joint NLP with every
+            row (the fastest there); up to getJointLimit() (16) the joint NLP in rounds of lazily added
+            rows screened with a trust region of getLazyTrustRegion() (the joint NLP's cost or better,
+            3.4-7x faster than it on 16 spacecraft); above, the seed's per-spacecraft sweeps (from 32 on
+            the joint NLP does not finish its first iterations in the time limit: its factorization grows
+            like N^3). Joint uses getTrustRegion() and getBoxedRounds() as set. */
         void setDecomposition(Decomposition decomposition) { decomposition_ = decomposition; }
         /** \brief See setDecomposition(). */
         Decomposition getDecomposition() const { return decomposition_; }
-        /** \brief The decomposition used for \a numSpacecraft spacecraft (Automatic resolved). */
+        /** \brief The decomposition used for \a numSpacecraft spacecraft (Automatic resolved; Joint
+            also stands for its lazy-row rounds). */
         Decomposition decompositionFor(unsigned int numSpacecraft) const;
-        /** \brief Automatic only: the most spacecraft smoothed jointly; default 8. */
+        /** \brief Automatic only: the most spacecraft smoothed jointly with every row; default 8. */
+        void setScreeningLimit(unsigned int spacecraft) { screeningLimit_ = spacecraft; }
+        /** \brief See setScreeningLimit(). */
+        unsigned int getScreeningLimit() const { return screeningLimit_; }
+        /** \brief Automatic only: the trust region (length units) that screens the lazy rows; default 1. */
+        void setLazyTrustRegion(double length);
+        /** \brief See setLazyTrustRegion(). */
+        double getLazyTrustRegion() const { return lazyTrustRegion_; }
+        /** \brief Automatic only: the most spacecraft smoothed jointly (with lazy rows); default 16. */
         void setJointLimit(unsigned int spacecraft) { jointLimit_ = spacecraft; }
         /** \brief See setJointLimit(). */
         unsigned int getJointLimit() const { return jointLimit_; }
@@ -152,7 +164,9 @@ namespace ompl_formation
       private:
         int maxIterations_{3000};
         Decomposition decomposition_{Decomposition::Automatic};
-        unsigned int jointLimit_{8};
+        unsigned int screeningLimit_{8};
+        unsigned int jointLimit_{16};
+        double lazyTrustRegion_{1.0};
         int maxSweeps_{50};
         double trustRegion_{std::numeric_limits<double>::infinity()};
         double attitudeTrustRegion_{0.2};

@@ -154,6 +154,12 @@ namespace ompl_formation
         return numSpacecraft <= jointLimit_ ? Decomposition::Joint : Decomposition::PerSpacecraft;
     }
 
+    void IpoptSmoother::setLazyTrustRegion(double length)
+    {
+        requirePositive(length, "the lazy trust region");
+        lazyTrustRegion_ = length;
+    }
+
     void IpoptSmoother::setSweepTolerance(double tolerance)
     {
         if (!(tolerance >= 0.0))
@@ -205,7 +211,14 @@ namespace ompl_formation
         };
         const unsigned int numSpacecraft = initial.numSpacecraft(), numSteps = initial.numSteps();
         const Decomposition decomposition = decompositionFor(numSpacecraft);
-        if (decomposition == Decomposition::Joint && !std::isfinite(trustRegion_))
+        double region = trustRegion_;
+        bool boxed = boxedRounds_;
+        if (decomposition_ == Decomposition::Automatic && numSpacecraft > screeningLimit_)
+        {
+            region = lazyTrustRegion_;
+            boxed = false;
+        }
+        if (decomposition == Decomposition::Joint && !std::isfinite(region))
             return solve(initial, SmootherNlp::Scope::whole(numSpacecraft, numSteps, constraints()),
                          getProgressCallback());
         if (decomposition == Decomposition::Joint)
@@ -225,9 +238,9 @@ namespace ompl_formation
                 if (getProgressCallback())
                     progress = [&](int iteration, double cost, double infeasibility)
                     { getProgressCallback()(base + iteration, cost, infeasibility); };
-                SmootherNlp::Scope scope = SmootherNlp::Scope::screened(
-                    current.trajectory, constraints(), trustRegion_, attitudeTrustRegion_, 0.0);
-                if (!boxedRounds_)
+                SmootherNlp::Scope scope = SmootherNlp::Scope::screened(current.trajectory, constraints(),
+                                                                        region, attitudeTrustRegion_, 0.0);
+                if (!boxed)
                 {
                     scope.positionBox = scope.quaternionBox = std::numeric_limits<double>::infinity();
                     std::vector<SmootherNlp::PathRow> merged;
@@ -248,7 +261,7 @@ namespace ompl_formation
                 }
                 current.trajectory = std::move(round.trajectory);
                 bool done = !boxActive;
-                if (!boxedRounds_)
+                if (!boxed)
                 {
                     // Done when no row left out is violated at the points: a KKT point of the whole NLP.
                     done = true;

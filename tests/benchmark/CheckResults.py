@@ -5,6 +5,7 @@ has the expected rows and numbers, the findings follow from the numbers, the tex
 generated markers is kept byte for byte, a second run gives the same page, and bad markers are an
 error. Exit 77 = skipped (no matplotlib for /usr/bin/python3)."""
 import argparse
+import json
 import os
 import shutil
 import sqlite3
@@ -132,11 +133,18 @@ def main():
     database = os.path.join(work, "tiny.db")
     make_database(database)
     make_coverage(os.path.join(work, "coverage"), args.source)
+    # One smoother study, as make_results.py leaves it: its table and titles.json.
+    smoother = os.path.join(work, "smoother")
+    os.makedirs(smoother)
+    with open(os.path.join(smoother, "tiny.md"), "w") as f:
+        f.write("| scenario | method |\n|---|---|\n| example_a | ipopt exact |\n")
+    with open(os.path.join(smoother, "titles.json"), "w") as f:
+        json.dump({"tiny": "A tiny smoother study"}, f)
     doc = os.path.join(work, "docs", "results.md")
     with open(doc, "w") as f:
         f.write(BEFORE + STALE + AFTER)
     command = ["/usr/bin/python3", os.path.join(args.source, "scripts", "write_results.py"), "--db", database,
-               "--coverage", os.path.join(work, "coverage"),
+               "--coverage", os.path.join(work, "coverage"), "--smoother", smoother,
                "--seed-results", os.path.join(args.source, "benchmarks", "seed_results.json"),
                "--doc", doc, "--figures", os.path.join(work, "docs", "figures")]
     result = subprocess.run(command, capture_output=True, text=True)
@@ -150,6 +158,9 @@ def main():
     for line in EXPECTED:
         if line not in text:
             fail("expected in the generated page:\n  %s\ngot:\n%s" % (line, text))
+    for line in ("## Smoother studies (issue 4)", "### A tiny smoother study (`tiny`)", "| example_a | ipopt exact |"):
+        if line not in text:
+            fail("expected the smoother study in the generated page: " + line)
     for line in ABSENT:
         if line in text:
             fail("a row neither the seed nor the database has: " + line)

@@ -82,6 +82,13 @@ TEST_CASE(
         checkSound(rounds);
         CHECK(rounds.status.find("Solve_Succeeded") != std::string::npos);
         CHECK(rounds.costAfter <= joint.costAfter * (1.0 + 1e-3));
+
+        // Automatic above the screening limit: joint rounds of lazily added rows, no box. They end at a
+        // KKT point of the whole NLP (no left-out row violated), here the one joint solve's.
+        const SmoothingResult lazy = smooth(setup, initial, [](IpoptSmoother &s) { s.setScreeningLimit(1); });
+        checkSound(lazy);
+        CHECK(lazy.status.find("round") != std::string::npos);
+        CHECK(lazy.costAfter <= joint.costAfter * (1.0 + 1e-3));
     }
 }
 
@@ -115,15 +122,17 @@ TEST_CASE(
     CHECK(moved >= 0.5 * box);  // the box was the binding limit: one round cannot reach the optimum
 }
 
-TEST_CASE("Automatic decomposition: joint up to the joint limit, per spacecraft above", "[smoothing]")
+TEST_CASE("Automatic decomposition: joint up to the joint limit (16), per spacecraft above", "[smoothing]")
 {
     FormationSetup setup(smoothing_test::scenario("coupled_maneuver"));
     IpoptSmoother smoother(setup);
     using D = IpoptSmoother::Decomposition;
     CHECK(smoother.getDecomposition() == D::Automatic);
-    CHECK(smoother.getJointLimit() == 8);
+    CHECK(smoother.getScreeningLimit() == 8);
+    CHECK(smoother.getJointLimit() == 16);
     CHECK(smoother.decompositionFor(8) == D::Joint);
-    CHECK(smoother.decompositionFor(9) == D::PerSpacecraft);
+    CHECK(smoother.decompositionFor(16) == D::Joint);
+    CHECK(smoother.decompositionFor(17) == D::PerSpacecraft);
     smoother.setJointLimit(2);
     CHECK(smoother.decompositionFor(3) == D::PerSpacecraft);
     smoother.setDecomposition(D::Joint);
