@@ -31,13 +31,15 @@ test: build
 
 # Every benchmark config -> results/logs -> results/benchmarks.db (Planner Arena) and results/tables.md; the
 # coverage maps -> results/coverage; the smoother studies (benchmarks/configs/smoother_studies.txt) ->
-# results/smoother; then the generated part of docs/results.md and docs/figures/*.png.
+# results/smoother; formation-ocp on scenarios/ocp -> results/ocp; then the generated part of
+# docs/results.md and docs/figures/*.png.
 # RESULTS_CONFIGS narrows the campaigns, e.g. RESULTS_CONFIGS=benchmarks/configs/table_3_1_*.cfg;
 # NO_SMOOTHER=1 skips the smoother studies (about 30 min); MPIRUN="mpirun -np 4".
 results: build
 	/usr/bin/python3 scripts/make_results.py --app $(BUILD_DIR)/apps/formation-benchmark --out results \
 		--coverage-app $(BUILD_DIR)/benchmarks/coverage-map --doc docs/results.md \
 		$(if $(NO_SMOOTHER),,--smoother-app $(BUILD_DIR)/benchmarks/smoother-benchmark) \
+		--ocp-app $(BUILD_DIR)/apps/formation-ocp \
 		$(if $(MPIRUN),--mpirun "$(MPIRUN)") $(or $(RESULTS_CONFIGS),$(filter-out %/ci_smoke.cfg,$(wildcard benchmarks/configs/*.cfg)))
 
 clean:

@@ -146,6 +146,13 @@ def run_smoother(args, provenance):
         os.replace(titles_path + ".tmp", titles_path)
 
 
+def run_ocp(args, provenance):
+    """formation-ocp on every problem file of scenarios/ocp into OUT/ocp/NAME (summary.json and the rest)."""
+    for path in sorted(glob.glob(os.path.join(SOURCE, "scenarios", "ocp", "*.yaml"))):
+        name = os.path.splitext(os.path.basename(path))[0]
+        provenance.run("ocp", name, [args.ocp_app, os.path.relpath(path), "--out", os.path.join(args.out, "ocp", name)])
+
+
 def build_database(args):
     logs = sorted(glob.glob(os.path.join(args.out, "logs", "*", "*.log")))
     if not logs:
@@ -187,6 +194,7 @@ def main():
     parser.add_argument("--smoother-app", default="", help="smoother-benchmark; without it no smoother study is run")
     parser.add_argument("--smoother-studies", default=os.path.join(SOURCE, "benchmarks", "configs", "smoother_studies.txt"),
                         help="the smoother studies, one smoother-benchmark run per line")
+    parser.add_argument("--ocp-app", default="", help="formation-ocp; without it the optimal-control problems are not run")
     parser.add_argument("--doc", default="", help="write the generated part of this results page (docs/results.md)")
     parser.add_argument("--figures", default="", help="figure directory (default: figures/ next to --doc)")
     parser.add_argument("--no-run", action="store_true", help="only convert the existing logs and maps")
@@ -200,6 +208,8 @@ def main():
             run_coverage(args, provenance)
         if args.smoother_app:
             run_smoother(args, provenance)
+        if args.ocp_app:
+            run_ocp(args, provenance)
     database = build_database(args)
     write_tables(database, os.path.join(args.out, "tables.md"))
     if args.doc:
@@ -208,6 +218,7 @@ def main():
                         "--db", database, "--provenance", provenance.path,
                         "--coverage", os.path.join(args.out, "coverage"),
                         "--smoother", os.path.join(args.out, "smoother"),
+                        "--ocp", os.path.join(args.out, "ocp"),
                         "--seed-results", os.path.join(SOURCE, "benchmarks", "seed_results.json"),
                         "--doc", args.doc, "--figures", figures], check=True)
 

@@ -632,6 +632,41 @@ class Writer:
             out.append("")
         return out
 
+    # Multi-phase optimal control (issue 6) -----------------------------------------------------------
+    def ocp_section(self):
+        directory = self.args.ocp
+        if not directory or not os.path.isdir(directory):
+            return []
+        summaries = []
+        for name in sorted(os.listdir(directory)):
+            path = os.path.join(directory, name, "summary.json")
+            if os.path.exists(path):
+                with open(path) as f:
+                    summaries.append((name, json.load(f)))
+        if not summaries:
+            return []
+        out = ["## Multi-phase optimal control (issue 6; seed Tables 4.1, 4.2 and appendix A)", "",
+               "`formation-ocp` on every problem file of `scenarios/ocp/` (Hermite-Simpson collocation, Ipopt; "
+               "docs/ocp.md), from each file's `summary.json`. \"Lower bound\" is `cost_lower_bound`, the "
+               "heading-free bound computed from the geometry (`MinimumTimeBound`); \"violation\" the largest "
+               "constraint violation at the points and between them (20 samples per interval).", ""]
+        header = ["problem", "seed", "ours: cost", "lower bound", "solved", "wall (s)", "CPU (s)",
+                  "iterations", "violation", "phase durations (s)"]
+        rows = []
+        for name, d in summaries:
+            seed = "; ".join("%s %s in %s s" % (r["software"], fmt(r["cost"], 4), fmt(r["time_s"], 3))
+                             for r in d.get("seed_results", [])) or "–"
+            rows.append([name, seed, fmt(d["cost"], 5), fmt(d.get("cost_lower_bound"), 5),
+                         "yes" if d.get("solved") else "no", fmt(d["solve_time_s"], 2), fmt(d["solve_cpu_s"], 2),
+                         d["iterations"], "%.1e" % d["max_constraint_violation"],
+                         " / ".join(fmt(t, 4) for t in d.get("phase_durations", []))])
+        out += table(header, rows)
+        out.append("")
+        records = self.provenance.get("ocp", {})
+        out += provenance_lines([records[n] for n, _ in summaries if n in records], directory)
+        out.append("")
+        return out
+
     def block(self):
         total = sum(s.n for e in self.experiments.values() for s in e["planners"].values())
         out = [BEGIN, "", "## Benchmark campaigns through OMPL's harness (issue 5)", ""]
@@ -654,6 +689,7 @@ class Writer:
             out += self.study(scenario, spec)
         out += self.coverage_section()
         out += self.smoother_section()
+        out += self.ocp_section()
         out.append(END)
         return "\n".join(out) + "\n"
 
@@ -677,6 +713,7 @@ def main():
     parser.add_argument("--provenance", default="")
     parser.add_argument("--coverage", default="")
     parser.add_argument("--smoother", default="", help="results/smoother: the smoother studies' tables")
+    parser.add_argument("--ocp", default="", help="results/ocp: formation-ocp's result folders")
     parser.add_argument("--seed-results", required=True)
     parser.add_argument("--doc", required=True)
     parser.add_argument("--figures", required=True)

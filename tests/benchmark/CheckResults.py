@@ -140,11 +140,18 @@ def main():
         f.write("| scenario | method |\n|---|---|\n| example_a | ipopt exact |\n")
     with open(os.path.join(smoother, "titles.json"), "w") as f:
         json.dump({"tiny": "A tiny smoother study"}, f)
+    # One optimal-control result folder, as formation-ocp leaves it.
+    ocp = os.path.join(work, "ocp")
+    os.makedirs(os.path.join(ocp, "tiny_uav"))
+    with open(os.path.join(ocp, "tiny_uav", "summary.json"), "w") as f:
+        json.dump({"problem": "tiny_uav", "solved": True, "cost": 35.39612, "cost_lower_bound": 28.7481,
+                   "solve_time_s": 0.41, "solve_cpu_s": 0.38, "iterations": 78, "max_constraint_violation": 7.3e-8,
+                   "phase_durations": [35.39612], "seed_results": [{"software": "DIDO", "cost": 35.5, "time_s": 28.4}]}, f)
     doc = os.path.join(work, "docs", "results.md")
     with open(doc, "w") as f:
         f.write(BEFORE + STALE + AFTER)
     command = ["/usr/bin/python3", os.path.join(args.source, "scripts", "write_results.py"), "--db", database,
-               "--coverage", os.path.join(work, "coverage"), "--smoother", smoother,
+               "--coverage", os.path.join(work, "coverage"), "--smoother", smoother, "--ocp", ocp,
                "--seed-results", os.path.join(args.source, "benchmarks", "seed_results.json"),
                "--doc", doc, "--figures", os.path.join(work, "docs", "figures")]
     result = subprocess.run(command, capture_output=True, text=True)
@@ -158,6 +165,9 @@ def main():
     for line in EXPECTED:
         if line not in text:
             fail("expected in the generated page:\n  %s\ngot:\n%s" % (line, text))
+    for line in ("| tiny_uav | DIDO 35.5 in 28.4 s | 35.396 | 28.748 | yes | 0.41 | 0.38 | 78 | 7.3e-08 | 35.4 |",):
+        if line not in text:
+            fail("expected the optimal-control row in the generated page: " + line)
     for line in ("## Smoother studies (issue 4)", "### A tiny smoother study (`tiny`)", "| example_a | ipopt exact |"):
         if line not in text:
             fail("expected the smoother study in the generated page: " + line)
