@@ -227,9 +227,7 @@ namespace ompl_formation
             // counted across rounds.
             Candidate current{initial, "", 0, false};
             int rounds = 0;
-            std::vector<SmootherNlp::PathRow> kept;  // lazy rows: every row any round kept
-            const auto order = [](const SmootherNlp::PathRow &a, const SmootherNlp::PathRow &b)
-            { return a.step < b.step || (a.step == b.step && a.constraint < b.constraint); };
+            std::vector<SmootherNlp::PathRow> kept;  // lazy rows: every row any round kept, ordered
             while (rounds < maxRounds_ && elapsed() < timeLimit_)
             {
                 ++rounds;
@@ -245,7 +243,7 @@ namespace ompl_formation
                     scope.positionBox = scope.quaternionBox = std::numeric_limits<double>::infinity();
                     std::vector<SmootherNlp::PathRow> merged;
                     std::set_union(kept.begin(), kept.end(), scope.rows.begin(), scope.rows.end(),
-                                   std::back_inserter(merged), order);
+                                   std::back_inserter(merged));
                     kept = merged;
                     scope.rows = std::move(merged);
                 }
@@ -269,8 +267,7 @@ namespace ompl_formation
                     {
                         const FormationSnapshot snapshot = current.trajectory.snapshot(k);
                         for (unsigned int c = 0; c < constraints().size() && done; ++c)
-                            done = std::binary_search(kept.begin(), kept.end(), SmootherNlp::PathRow{k, c},
-                                                      order) ||
+                            done = std::binary_search(kept.begin(), kept.end(), SmootherNlp::PathRow{k, c}) ||
                                    constraints()[c]->margin(snapshot, ConstraintLimit::Safe) >= 0.0;
                     }
                 }
@@ -290,12 +287,8 @@ namespace ompl_formation
         for (unsigned int i = 0; i < numSpacecraft; ++i)
         {
             std::vector<FormationConstraintPtr> involving;
-            for (const FormationConstraintPtr &c : constraints())
-            {
-                const std::vector<unsigned int> s = c->spacecraft();
-                if (std::find(s.begin(), s.end(), i) != s.end())
-                    involving.push_back(c);
-            }
+            for (const unsigned int c : SmootherNlp::involving(i, constraints()))
+                involving.push_back(constraints()[c]);
             local.emplace_back(std::move(involving), initial.snapshot(0), initial.snapshot(numSteps),
                                lowerBound(), upperBound());
             local.back().setSubSamples(getVerifier().getSubSamples());

@@ -29,18 +29,28 @@ namespace ompl_formation
         return scope;
     }
 
+    std::vector<unsigned int> SmootherNlp::involving(unsigned int i,
+                                                     const std::vector<FormationConstraintPtr> &constraints)
+    {
+        std::vector<unsigned int> out;
+        for (unsigned int c = 0; c < constraints.size(); ++c)
+        {
+            const std::vector<unsigned int> involved = constraints[c]->spacecraft();
+            if (std::find(involved.begin(), involved.end(), i) != involved.end())
+                out.push_back(c);
+        }
+        return out;
+    }
+
     SmootherNlp::Scope SmootherNlp::Scope::spacecraft(unsigned int i, unsigned int numSteps,
                                                       const std::vector<FormationConstraintPtr> &constraints)
     {
         Scope scope;
         scope.free = {i};
+        const std::vector<unsigned int> rows = involving(i, constraints);
         for (unsigned int k = 2; k < numSteps; ++k)
-            for (unsigned int c = 0; c < constraints.size(); ++c)
-            {
-                const std::vector<unsigned int> involved = constraints[c]->spacecraft();
-                if (std::find(involved.begin(), involved.end(), i) != involved.end())
-                    scope.rows.push_back({k, c});
-            }
+            for (const unsigned int c : rows)
+                scope.rows.push_back({k, c});
         return scope;
     }
 
@@ -103,26 +113,25 @@ namespace ompl_formation
         }
         // The constraints' gradients have fixed sparsity patterns (collisions: positions only; absolute
         // pointing: one attitude), found once per constraint by evaluating the gradient at the start.
-        std::vector<std::vector<unsigned int>> patterns(constraints_.size());
+        constraintInvolved_.resize(constraints_.size());
+        constraintCoordinates_.resize(constraints_.size());
         for (const PathRow &row : rows_)
         {
             assert(row.step >= 2 && row.step < numSteps_ && row.constraint < constraints_.size());
+            // Found already; a degenerate point (e.g. coincident centres) emits none: try the next row.
+            std::vector<unsigned int> &pattern = constraintCoordinates_[row.constraint];
+            if (!pattern.empty())
+                continue;
             const FormationConstraint &constraint = *constraints_[row.constraint];
-            rowInvolved_.push_back(freeInvolved(constraint));
-            assert(!rowInvolved_.back().empty());
-            std::vector<unsigned int> &pattern = patterns[row.constraint];
-            if (pattern.empty())
-            {
-                scratch_.clear();
-                constraint.gradient(solution_.snapshot(row.step), AttitudeCoordinates::Quaternion, scratch_,
-                                    0);
-                for (const GradientEntry &g : scratch_)
-                    if (slot_[g.index / 7] >= 0)
-                        pattern.push_back(static_cast<unsigned int>(g.index));
-                std::sort(pattern.begin(), pattern.end());
-                pattern.erase(std::unique(pattern.begin(), pattern.end()), pattern.end());
-            }
-            rowCoordinates_.push_back(pattern);
+            constraintInvolved_[row.constraint] = freeInvolved(constraint);
+            assert(!constraintInvolved_[row.constraint].empty());
+            scratch_.clear();
+            constraint.gradient(solution_.snapshot(row.step), AttitudeCoordinates::Quaternion, scratch_, 0);
+            for (const GradientEntry &g : scratch_)
+                if (slot_[g.index / 7] >= 0)
+                    pattern.push_back(static_cast<unsigned int>(g.index));
+            std::sort(pattern.begin(), pattern.end());
+            pattern.erase(std::unique(pattern.begin(), pattern.end()), pattern.end());
         }
         slackBase_ = static_cast<std::size_t>(numSteps_ + 1) * numFree_ * 7;
         numVariables_ =
@@ -217,7 +226,7 @@ namespace ompl_formation
     std::vector<std::size_t> SmootherNlp::rowVariables(std::size_t r) const
     {
         std::vector<std::size_t> vars;
-        for (const unsigned int code : rowCoordinates_[r])
+        for (const unsigned int code : constraintCoordinates_[rows_[r].constraint])
             vars.push_back(var(rows_[r].step, static_cast<unsigned int>(slot_[code / 7]), code % 7));
         return vars;
     }
@@ -471,9 +480,10 @@ namespace ompl_formation
                     values[e++] = 2.0 * x[var(k, s, c)];
         for (std::size_t r = 0; r < rows_.size(); ++r)
         {
-            localGradient(*constraints_[rows_[r].constraint], snapshots_[rows_[r].step], rowCoordinates_[r],
+            const std::vector<unsigned int> &coordinates = constraintCoordinates_[rows_[r].constraint];
+            localGradient(*constraints_[rows_[r].constraint], snapshots_[rows_[r].step], coordinates,
                           values + e);
-            e += rowCoordinates_[r].size();
+            e += coordinates.size();
         }
         if (cost_ == CostType::L1)
             for (unsigned int k = 0; k < numSteps_; ++k)
@@ -568,7 +578,7 @@ namespace ompl_formation
         {
             const unsigned int k = rows_[r].step;
             const FormationConstraint &constraint = *constraints_[rows_[r].constraint];
-            const std::vector<unsigned int> &involved = rowInvolved_[r];
+            const std::vector<unsigned int> &involved = constraintInvolved_[rows_[r].constraint];
             FormationSnapshot &snap = snapshots_[k];
             addDifferencedHessian(
                 pathBlocks_[r], lambda[unitRows_ + r],
@@ -577,7 +587,7 @@ namespace ompl_formation
                     for (const unsigned int i : involved)
                         snap.set(i, position(work_.data(), k, i),
                                  toQuaternion(quaternion(work_.data(), k, i)));
-                    localGradient(constraint, snap, rowCoordinates_[r], g.data());
+                    localGradient(constraint, snap, constraintCoordinates_[rows_[r].constraint], g.data());
                 },
                 values);
             for (const unsigned int i : involved)

@@ -27,7 +27,17 @@ namespace ompl_formation
         struct PathRow
         {
             unsigned int step, constraint;
+
+            /** Order by step, then constraint: the order of every Scope's rows. */
+            bool operator<(const PathRow &other) const
+            {
+                return step < other.step || (step == other.step && constraint < other.constraint);
+            }
         };
+
+        /** \brief Indices of the \a constraints that involve spacecraft \a i. */
+        static std::vector<unsigned int> involving(unsigned int i,
+                                                   const std::vector<FormationConstraintPtr> &constraints);
 
         /** \brief What is optimized: the spacecraft \a free (indices, increasing), the path
             constraint rows enforced (each must involve a free spacecraft) and a box around the initial
@@ -162,7 +172,7 @@ namespace ompl_formation
             at the snapshot's step); the fixed spacecraft's entries are dropped. */
         void localGradient(const FormationConstraint &constraint, const FormationSnapshot &snapshot,
                            const std::vector<unsigned int> &coordinates, double *out);
-        /** The variables of path row r, in the order of rowCoordinates_[r]. */
+        /** The variables of path row r, in the order of its constraint's constraintCoordinates_. */
         std::vector<std::size_t> rowVariables(std::size_t r) const;
         bool isFree(unsigned int k) const { return k >= 2 && k < numSteps_; }
 
@@ -175,10 +185,10 @@ namespace ompl_formation
         std::vector<PathRow> rows_;
         /** Per spacecraft: its position in free_, or -1 if it is fixed. */
         std::vector<int> slot_;
-        /** Per path row: freeInvolved() of its constraint. */
-        std::vector<std::vector<unsigned int>> rowInvolved_;
-        /** Per path row: the codes 7 i + c of the free coordinates its constraint's gradient uses. */
-        std::vector<std::vector<unsigned int>> rowCoordinates_;
+        /** Per constraint with a row: freeInvolved() of it. */
+        std::vector<std::vector<unsigned int>> constraintInvolved_;
+        /** Per constraint with a row: the codes 7 i + c of the free coordinates its gradient uses. */
+        std::vector<std::vector<unsigned int>> constraintCoordinates_;
         unsigned int numSpacecraft_, numFree_, numSteps_;
         double dt_;
         std::size_t slackBase_, numVariables_{0}, numRows_{0};
