@@ -3,6 +3,7 @@
 
 #include "ompl_formation/smoothing/Smoother.h"
 
+#include <functional>
 #include <limits>
 #include <string>
 #include <utility>
@@ -15,14 +16,16 @@ namespace ompl_formation
         every point; velocities, rates and inputs are the functions of them given by Eqs. 2.22-2.25,
         so the discrete dynamics (Eqs. 2.19-2.21, Eq. 2.26) hold by construction. Constraints: the path
         constraints with the safety margin at every free point (Eq. 2.27), |q_i(k)|^2 = 1, workspace
-        bounds; r(0) = r(1), q(0) = q(1) (rest start) and r(K), q(K) are fixed. The L1 cost is made
-        smooth exactly as the seed's LP does (Eqs. 2.32-2.34): one slack a >= |u| per input component
-        u. Derivatives: exact first derivatives (the constraints' Quaternion gradients), limited-memory
-        second derivatives by central differences of those (setExactHessian(), default) or Ipopt's
-        limited-memory quasi-Newton approximation. The NLP is solved for all spacecraft at once
-        (Decomposition::Joint) or, as the seed did, one spacecraft at a time with the others held fixed,
-        swept until a sweep stops improving the cost (Decomposition::PerSpacecraft). See
-        docs/smoothing.md. */
+        bounds; r(0) = r(1), q(0) = q(1) (rest start) and r(K), q(K) are fixed. The L1 cost is written
+        exactly, without smoothing: every input component u is split as u = p - n, p, n >= 0, and the
+        cost is dt sum (p + n) (the seed's LP form, Eqs. 2.32-2.34, bounds slack a >= |u|; the split
+        needs one equality row per component instead of two inequality rows, a smaller KKT system).
+       Derivatives: exact first derivatives (the constraints' Quaternion gradients), limited-memory second
+       derivatives by central differences of those (setExactHessian(), default) or Ipopt's limited-memory
+       quasi-Newton approximation. The NLP is solved for all spacecraft at once (Decomposition::Joint) or, as
+       the seed did, one spacecraft at a time with the others held fixed, swept until a sweep stops improving
+       the cost (Decomposition::PerSpacecraft); either can keep only the rows that can become active
+       (trust-region screening, lazily added rows). See docs/smoothing.md. */
     class IpoptSmoother : public Smoother
     {
       public:
@@ -44,7 +47,9 @@ namespace ompl_formation
         /** \brief See setMaxIterations(). */
         int getMaxIterations() const { return maxIterations_; }
 
-        /** \brief Ipopt tol (relative convergence tolerance); default 1e-6. */
+        /** \brief Ipopt tol (relative convergence tolerance); default 1e-8 (1e-6, Ipopt's default, stops a
+         * start that is already optimal up to 2e-6 above it, e.g. four_vehicles, and the result is rejected
+         * for costing more). */
         void setTolerance(double tolerance);
         /** \brief See setTolerance(). */
         double getTolerance() const { return tolerance_; }
@@ -53,9 +58,10 @@ namespace ompl_formation
             of docs/smoothing.md (Results): up to getScreeningLimit() spacecraft (8) the joint NLP with every
             row (the fastest there); up to getJointLimit() (16) the joint NLP in rounds of lazily added
             rows screened with a trust region of getLazyTrustRegion() (the joint NLP's cost or better,
-            3.4-7x faster than it on 16 spacecraft); above, the seed's per-spacecraft sweeps (from 32 on
-            the joint NLP does not finish its first iterations in the time limit: its factorization grows
-            like N^3). Joint uses getTrustRegion() and getBoxedRounds() as set. */
+            3.4-7x faster than it on 16 spacecraft); above, the seed's per-spacecraft sweeps, each
+            spacecraft's NLP in rounds of lazily added rows screened the same way (from 32 on the joint NLP
+            does not finish its first iterations in the time limit: its factorization grows like N^3).
+            Joint uses getTrustRegion() and getBoxedRounds() as set, PerSpacecraft getTrustRegion(). */
         void setDecomposition(Decomposition decomposition) { decomposition_ = decomposition; }
         /** \brief See setDecomposition(). */
         Decomposition getDecomposition() const { return decomposition_; }
@@ -79,8 +85,10 @@ namespace ompl_formation
             position coordinate within this of the round's start and every quaternion component within
             getAttitudeTrustRegion(), keeping only the constraints that can become active in that box
             (the constraints' stepBound()); a round whose solution stays off the box is a local optimum
-            of the whole problem and ends the rounds, otherwise the next round starts from it. Default
-            infinite (no rounds: measured slower, docs/smoothing.md). */
+            of the whole problem and ends the rounds, otherwise the next round starts from it.
+            PerSpacecraft: a finite trust region screens each spacecraft's NLP, in rounds of lazily added
+            rows (see setBoxedRounds(false)). Default infinite (every row: measured faster up to 8
+            spacecraft, docs/smoothing.md). */
         void setTrustRegion(double length);
         /** \brief See setTrustRegion(). */
         double getTrustRegion() const { return trustRegion_; }
@@ -93,7 +101,8 @@ namespace ompl_formation
             trust region (true: every left-out constraint provably stays met, a round ends the rounds when
             its solution is off the box) or only uses it to choose the rows (false: no box; a round ends
             the rounds when no left-out row is violated at the points, otherwise those rows are added and
-            the next round starts from its solution); default true. */
+            the next round starts from its solution, or from the round's start, which meets every row, if
+            Ipopt fails from the solution); default true. */
         void setBoxedRounds(bool boxed) { boxedRounds_ = boxed; }
         /** \brief See setBoxedRounds(). */
         bool getBoxedRounds() const { return boxedRounds_; }
@@ -135,8 +144,9 @@ namespace ompl_formation
         int getHessianHistory() const { return history_; }
 
         /** \brief Ipopt mumps_pivot_order (MUMPS ordering: 0 AMD, 2 AMF, 3 SCOTCH, 4 PORD, 5 METIS, 6 QAMD,
-            7 automatic); default 4 (PORD). Measured on crossing_8: 84 s with Ipopt's default 7, 52 s with
-            4 (same iterations and cost; docs/smoothing.md, Results). */
+            7 automatic); default 0 (AMD). Measured (docs/smoothing.md, "Where the time goes"), same
+            iterations and cost: crossing_8 6.7 s with AMD, 13.9 s with PORD, 84 s (earlier code) with
+            Ipopt's default 7; diagonal_to_star_16 (lazy rows) 5.5 s against 8.6 s with PORD. */
         void setMumpsPivotOrder(int order);
         /** \brief See setMumpsPivotOrder(). */
         int getMumpsPivotOrder() const { return mumpsPivotOrder_; }
@@ -162,6 +172,22 @@ namespace ompl_formation
         Candidate optimize(const Trajectory &initial) override;
 
       private:
+        /** The Ipopt application of one optimize() call (IpoptSmoother.cpp: keeps Ipopt out of here). */
+        struct Session;
+        /** Rounds from \a from, at most getMaxRounds(): \a solveRound solves the next from the last
+            accepted one, until its solution is \a final or it does not converge. */
+        Candidate rounds(Session &session, const Trajectory &from,
+                         const std::function<Candidate(const Candidate &current)> &solveRound,
+                         const std::function<bool(const Trajectory &solution)> &final);
+        /** Trust-region rounds over \a free (boxed rounds, see setBoxedRounds()). */
+        Candidate boxedRounds(Session &session, const Trajectory &initial,
+                              const std::vector<unsigned int> &free);
+        /** Rounds of lazily added rows over \a free, screened with the trust region \a region. */
+        Candidate lazyRounds(Session &session, const Trajectory &from, const std::vector<unsigned int> &free,
+                             double region, const SmootherProgress &progress);
+        /** The seed's sweeps, one NLP per spacecraft; lazy rows if \a region is finite. */
+        Candidate sweeps(Session &session, const Trajectory &initial, double region);
+
         int maxIterations_{3000};
         Decomposition decomposition_{Decomposition::Automatic};
         unsigned int screeningLimit_{8};
@@ -173,12 +199,12 @@ namespace ompl_formation
         int maxRounds_{20};
         bool boxedRounds_{true};
         double sweepTolerance_{1e-4};
-        double tolerance_{1e-6};
+        double tolerance_{1e-8};
         double timeLimit_{120.0};
         int printLevel_{0};
         int history_{20};
         bool exactHessian_{true};
-        int mumpsPivotOrder_{4};
+        int mumpsPivotOrder_{0};
         int mumpsMemPercent_{20};
         std::vector<std::pair<std::string, std::string>> stringOptions_;
         std::vector<std::pair<std::string, int>> integerOptions_;

@@ -7,9 +7,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <iterator>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
+#include <utility>
 
 namespace ompl_formation
 {
@@ -52,6 +55,15 @@ namespace ompl_formation
                 default:
                     return "Ipopt_Error_" + std::to_string(static_cast<int>(status));
             }
+        }
+
+        /** \a progress with \a base added to its iteration count (none if \a progress is empty). */
+        SmootherProgress offset(const SmootherProgress &progress, int base)
+        {
+            if (!progress)
+                return nullptr;
+            return [progress, base](int iteration, double cost, double infeasibility)
+            { progress(base + iteration, cost, infeasibility); };
         }
 
         void requirePositive(double value, const char *what)
@@ -167,50 +179,73 @@ namespace ompl_formation
         sweepTolerance_ = tolerance;
     }
 
+    /** The Ipopt application of one optimize() call, its clock, and how the NLPs it solves are built. */
+    struct IpoptSmoother::Session
+    {
+        Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+        std::chrono::steady_clock::time_point begin{std::chrono::steady_clock::now()};
+        double timeLimit;
+        const std::vector<FormationConstraintPtr> &constraints;
+        Eigen::Vector3d lower, upper;
+        CostType cost;
+        /** Whether the last solution ended on its Scope's box. */
+        bool boxActive{false};
+
+        double elapsed() const
+        {
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        }
+        bool expired() const { return elapsed() >= timeLimit; }
+
+        /** One NLP over the spacecraft of \a scope, within what is left of the time limit. */
+        Candidate solve(const Trajectory &from, SmootherNlp::Scope scope, SmootherProgress progress)
+        {
+            app->Options()->SetNumericValue("max_cpu_time", std::max(1e-3, timeLimit - elapsed()));
+            Ipopt::SmartPtr<SmootherNlp> nlp =
+                new SmootherNlp(from, constraints, lower, upper, cost, std::move(progress), std::move(scope));
+            const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
+            boxActive = nlp->boxActive();
+            return Candidate{nlp->solution(), "ipopt: " + statusName(status), nlp->iterations(),
+                             status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level};
+        }
+    };
+
     Smoother::Candidate IpoptSmoother::optimize(const Trajectory &initial)
     {
-        const auto begin = std::chrono::steady_clock::now();
-        const auto elapsed = [&begin]
-        { return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(); };
-        Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-        app->Options()->SetStringValue("sb", "yes");  // no banner
-        app->Options()->SetIntegerValue("print_level", printLevel_);
-        app->Options()->SetStringValue("hessian_approximation", exactHessian_ ? "exact" : "limited-memory");
-        app->Options()->SetIntegerValue("limited_memory_max_history", history_);
-        app->Options()->SetIntegerValue("max_iter", maxIterations_);
-        app->Options()->SetNumericValue("tol", tolerance_);
-        app->Options()->SetStringValue("mu_strategy", "adaptive");
-        app->Options()->SetIntegerValue("mumps_pivot_order", mumpsPivotOrder_);
-        app->Options()->SetIntegerValue("mumps_mem_percent", mumpsMemPercent_);
+        Session session{IpoptApplicationFactory(),
+                        std::chrono::steady_clock::now(),
+                        timeLimit_,
+                        constraints(),
+                        lowerBound(),
+                        upperBound(),
+                        getCostType()};
+        Ipopt::OptionsList &options = *session.app->Options();
+        options.SetStringValue("sb", "yes");  // no banner
+        options.SetIntegerValue("print_level", printLevel_);
+        options.SetStringValue("hessian_approximation", exactHessian_ ? "exact" : "limited-memory");
+        options.SetIntegerValue("limited_memory_max_history", history_);
+        options.SetIntegerValue("max_iter", maxIterations_);
+        options.SetNumericValue("tol", tolerance_);
+        options.SetStringValue("mu_strategy", "adaptive");
+        options.SetIntegerValue("mumps_pivot_order", mumpsPivotOrder_);
+        options.SetIntegerValue("mumps_mem_percent", mumpsMemPercent_);
         const auto require = [](bool accepted, const std::string &name)
         {
             if (!accepted)
                 throw std::runtime_error("Ipopt rejected the option " + name);
         };
         for (const auto &[name, value] : stringOptions_)
-            require(app->Options()->SetStringValue(name, value), name + " = " + value);
+            require(options.SetStringValue(name, value), name + " = " + value);
         for (const auto &[name, value] : integerOptions_)
-            require(app->Options()->SetIntegerValue(name, value), name + " = " + std::to_string(value));
+            require(options.SetIntegerValue(name, value), name + " = " + std::to_string(value));
         for (const auto &[name, value] : numericOptions_)
-            require(app->Options()->SetNumericValue(name, value), name + " = " + std::to_string(value));
-        if (app->Initialize() != Ipopt::Solve_Succeeded)
+            require(options.SetNumericValue(name, value), name + " = " + std::to_string(value));
+        if (session.app->Initialize() != Ipopt::Solve_Succeeded)
             throw std::runtime_error("IpoptSmoother: Ipopt failed to initialize");
 
-        // One NLP over the spacecraft of scope, within what is left of the time limit.
-        bool boxActive = false;
-        const auto solve = [&](const Trajectory &from, SmootherNlp::Scope scope, SmootherProgress progress)
-        {
-            app->Options()->SetNumericValue("max_cpu_time", std::max(1e-3, timeLimit_ - elapsed()));
-            Ipopt::SmartPtr<SmootherNlp> nlp =
-                new SmootherNlp(from, constraints(), lowerBound(), upperBound(), getCostType(),
-                                std::move(progress), std::move(scope));
-            const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
-            boxActive = nlp->boxActive();
-            return Candidate{nlp->solution(), "ipopt: " + statusName(status), nlp->iterations(),
-                             status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level};
-        };
-        const unsigned int numSpacecraft = initial.numSpacecraft(), numSteps = initial.numSteps();
-        const Decomposition decomposition = decompositionFor(numSpacecraft);
+        const unsigned int numSpacecraft = initial.numSpacecraft();
+        std::vector<unsigned int> everyone(numSpacecraft);
+        std::iota(everyone.begin(), everyone.end(), 0u);
         double region = trustRegion_;
         bool boxed = boxedRounds_;
         if (decomposition_ == Decomposition::Automatic && numSpacecraft > screeningLimit_)
@@ -218,71 +253,117 @@ namespace ompl_formation
             region = lazyTrustRegion_;
             boxed = false;
         }
-        if (decomposition == Decomposition::Joint && !std::isfinite(region))
-            return solve(initial, SmootherNlp::Scope::whole(numSpacecraft, numSteps, constraints()),
-                         getProgressCallback());
-        if (decomposition == Decomposition::Joint)
-        {
-            // Trust-region rounds with safe screening, or rounds of lazily added rows; iterations are
-            // counted across rounds.
-            Candidate current{initial, "", 0, false};
-            int rounds = 0;
-            std::vector<SmootherNlp::PathRow> kept;  // lazy rows: every row any round kept, ordered
-            while (rounds < maxRounds_ && elapsed() < timeLimit_)
-            {
-                ++rounds;
-                const int base = current.iterations;
-                SmootherProgress progress;
-                if (getProgressCallback())
-                    progress = [&](int iteration, double cost, double infeasibility)
-                    { getProgressCallback()(base + iteration, cost, infeasibility); };
-                SmootherNlp::Scope scope = SmootherNlp::Scope::screened(current.trajectory, constraints(),
-                                                                        region, attitudeTrustRegion_, 0.0);
-                if (!boxed)
-                {
-                    scope.positionBox = scope.quaternionBox = std::numeric_limits<double>::infinity();
-                    std::vector<SmootherNlp::PathRow> merged;
-                    std::set_union(kept.begin(), kept.end(), scope.rows.begin(), scope.rows.end(),
-                                   std::back_inserter(merged));
-                    kept = merged;
-                    scope.rows = std::move(merged);
-                }
-                Candidate round = solve(current.trajectory, std::move(scope), std::move(progress));
-                current.iterations += round.iterations;
-                current.status = round.status;
-                if (!round.converged)
-                {
-                    // Keep an unconverged round only if it is the first (smooth() checks it).
-                    if (rounds == 1)
-                        current.trajectory = std::move(round.trajectory);
-                    break;
-                }
-                current.trajectory = std::move(round.trajectory);
-                bool done = !boxActive;
-                if (!boxed)
-                {
-                    // Done when no row left out is violated at the points: a KKT point of the whole NLP.
-                    done = true;
-                    for (unsigned int k = 2; k < numSteps && done; ++k)
-                    {
-                        const FormationSnapshot snapshot = current.trajectory.snapshot(k);
-                        for (unsigned int c = 0; c < constraints().size() && done; ++c)
-                            done = std::binary_search(kept.begin(), kept.end(), SmootherNlp::PathRow{k, c}) ||
-                                   constraints()[c]->margin(snapshot, ConstraintLimit::Safe) >= 0.0;
-                    }
-                }
-                if (done)
-                {
-                    current.converged = true;
-                    break;
-                }
-            }
-            current.status += " (" + std::to_string(rounds) + (rounds == 1 ? " round" : " rounds") + ")";
-            return current;
-        }
+        if (decompositionFor(numSpacecraft) == Decomposition::PerSpacecraft)
+            return sweeps(session, initial, region);
+        if (!std::isfinite(region))
+            return session.solve(initial,
+                                 SmootherNlp::Scope::unscreened(everyone, initial.numSteps(), constraints()),
+                                 getProgressCallback());
+        return boxed ? boxedRounds(session, initial, everyone)
+                     : lazyRounds(session, initial, everyone, region, getProgressCallback());
+    }
 
+    Smoother::Candidate IpoptSmoother::rounds(
+        Session &session, const Trajectory &from,
+        const std::function<Candidate(const Candidate &current)> &solveRound,
+        const std::function<bool(const Trajectory &solution)> &final)
+    {
+        Candidate current{from, "", 0, false};
+        int count = 0;
+        while (count < maxRounds_ && !session.expired())
+        {
+            ++count;
+            Candidate round = solveRound(current);
+            current.iterations += round.iterations;
+            current.status = round.status;
+            if (!round.converged)
+            {
+                // Keep an unconverged round only if it is the first (smooth() checks it).
+                if (count == 1)
+                    current.trajectory = std::move(round.trajectory);
+                break;
+            }
+            current.trajectory = std::move(round.trajectory);
+            if (final(current.trajectory))
+            {
+                current.converged = true;
+                break;
+            }
+        }
+        current.status += " (" + std::to_string(count) + (count == 1 ? " round" : " rounds") + ")";
+        return current;
+    }
+
+    Smoother::Candidate IpoptSmoother::boxedRounds(Session &session, const Trajectory &initial,
+                                                   const std::vector<unsigned int> &free)
+    {
+        // Each round: the box around the last solution with the rows screened for it; a solution off
+        // the box is a local optimum of the whole NLP.
+        return rounds(
+            session, initial,
+            [&](const Candidate &current)
+            {
+                return session.solve(current.trajectory,
+                                     SmootherNlp::Scope::screened(current.trajectory, constraints(), free,
+                                                                  trustRegion_, attitudeTrustRegion_, 0.0),
+                                     offset(getProgressCallback(), current.iterations));
+            },
+            [&](const Trajectory &) { return !session.boxActive; });
+    }
+
+    Smoother::Candidate IpoptSmoother::lazyRounds(Session &session, const Trajectory &from,
+                                                  const std::vector<unsigned int> &free, double region,
+                                                  const SmootherProgress &progress)
+    {
+        // Each round: the rows screened with the trust region around the last solution plus every row
+        // an earlier round kept, no box; done when no row left out is violated at the points, which
+        // makes the solution a KKT point of the NLP with every row.
+        std::vector<SmootherNlp::PathRow> kept;  // ordered
+        bool firstRound = true;
+        const SmootherNlp::Scope all = SmootherNlp::Scope::unscreened(free, from.numSteps(), constraints());
+        return rounds(
+            session, from,
+            [&](const Candidate &current)
+            {
+                SmootherNlp::Scope scope = SmootherNlp::Scope::screened(
+                    current.trajectory, constraints(), free, region, attitudeTrustRegion_, 0.0);
+                scope.positionBox = scope.quaternionBox = std::numeric_limits<double>::infinity();
+                std::vector<SmootherNlp::PathRow> merged;
+                std::set_union(kept.begin(), kept.end(), scope.rows.begin(), scope.rows.end(),
+                               std::back_inserter(merged));
+                kept = merged;
+                scope.rows = std::move(merged);
+                // Warm from the last solution, which violates the rows just added; if Ipopt does not
+                // recover from that (local infeasibility, seen in the per-spacecraft NLPs), once more
+                // from the start, which meets every row.
+                Candidate round =
+                    session.solve(current.trajectory, scope, offset(progress, current.iterations));
+                const bool first = std::exchange(firstRound, false);
+                if (!round.converged && !first && !session.expired())
+                {
+                    const int failed = round.iterations;
+                    round =
+                        session.solve(from, std::move(scope), offset(progress, current.iterations + failed));
+                    round.iterations += failed;
+                }
+                return round;
+            },
+            [&](const Trajectory &solution)
+            {
+                for (const SmootherNlp::PathRow &row : all.rows)
+                    if (!std::binary_search(kept.begin(), kept.end(), row) &&
+                        constraints()[row.constraint]->margin(solution.snapshot(row.step),
+                                                              ConstraintLimit::Safe) < 0.0)
+                        return false;
+                return true;
+            });
+    }
+
+    Smoother::Candidate IpoptSmoother::sweeps(Session &session, const Trajectory &initial, double region)
+    {
         // The seed's decomposition: spacecraft i moves, the others stay; a move is kept if it lowers the
         // cost and keeps i's constraints met between the points (the joint check runs in smooth()).
+        const unsigned int numSpacecraft = initial.numSpacecraft(), numSteps = initial.numSteps();
         std::vector<TrajectoryVerifier> local;
         for (unsigned int i = 0; i < numSpacecraft; ++i)
         {
@@ -295,18 +376,22 @@ namespace ompl_formation
         }
         Candidate current{initial, "", 0, false};
         double cost = SmoothingCost::evaluate(initial, getCostType());
-        int sweeps = 0, solved = 0;
+        int sweepCount = 0, solved = 0;
         bool timedOut = false;
-        while (sweeps < maxSweeps_ && !current.converged && !timedOut)
+        while (sweepCount < maxSweeps_ && !current.converged && !timedOut)
         {
             const double before = cost;
-            ++sweeps;
+            ++sweepCount;
             for (unsigned int i = 0; i < numSpacecraft && !timedOut; ++i)
             {
-                Candidate move = solve(current.trajectory,
-                                       SmootherNlp::Scope::spacecraft(i, numSteps, constraints()), nullptr);
+                Candidate move =
+                    std::isfinite(region)
+                        ? lazyRounds(session, current.trajectory, {i}, region, nullptr)
+                        : session.solve(current.trajectory,
+                                        SmootherNlp::Scope::unscreened({i}, numSteps, constraints()),
+                                        nullptr);
                 current.iterations += move.iterations;
-                timedOut = elapsed() >= timeLimit_;
+                timedOut = session.expired();
                 const double moved = SmoothingCost::evaluate(move.trajectory, getCostType());
                 if (moved < cost && local[i].verify(move.trajectory).minMarginFine >= 0.0)
                 {
@@ -319,8 +404,9 @@ namespace ompl_formation
             }
             current.converged = !timedOut && before - cost <= sweepTolerance_ * before;
         }
-        current.status = "ipopt: " + std::to_string(sweeps) + " sweeps of " + std::to_string(numSpacecraft) +
-                         " spacecraft, " +
+        current.status = "ipopt: " + std::to_string(sweepCount) + " sweeps of " +
+                         std::to_string(numSpacecraft) + " spacecraft" +
+                         (std::isfinite(region) ? " (lazy rows), " : ", ") +
                          (current.converged ? "converged"
                           : timedOut        ? "time limit"
                                             : "sweep limit");

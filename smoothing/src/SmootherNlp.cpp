@@ -17,18 +17,6 @@ namespace ompl_formation
         }
     }  // namespace
 
-    SmootherNlp::Scope SmootherNlp::Scope::whole(unsigned int numSpacecraft, unsigned int numSteps,
-                                                 const std::vector<FormationConstraintPtr> &constraints)
-    {
-        Scope scope;
-        for (unsigned int i = 0; i < numSpacecraft; ++i)
-            scope.free.push_back(i);
-        for (unsigned int k = 2; k < numSteps; ++k)
-            for (unsigned int c = 0; c < constraints.size(); ++c)
-                scope.rows.push_back({k, c});
-        return scope;
-    }
-
     std::vector<unsigned int> SmootherNlp::involving(unsigned int i,
                                                      const std::vector<FormationConstraintPtr> &constraints)
     {
@@ -42,38 +30,59 @@ namespace ompl_formation
         return out;
     }
 
-    SmootherNlp::Scope SmootherNlp::Scope::spacecraft(unsigned int i, unsigned int numSteps,
+    SmootherNlp::Scope SmootherNlp::Scope::unscreened(std::vector<unsigned int> free, unsigned int numSteps,
                                                       const std::vector<FormationConstraintPtr> &constraints)
     {
         Scope scope;
-        scope.free = {i};
-        const std::vector<unsigned int> rows = involving(i, constraints);
+        std::vector<unsigned int> rows;
+        for (unsigned int c = 0; c < constraints.size(); ++c)
+            for (const unsigned int i : constraints[c]->spacecraft())
+                if (std::binary_search(free.begin(), free.end(), i))
+                {
+                    rows.push_back(c);
+                    break;
+                }
         for (unsigned int k = 2; k < numSteps; ++k)
             for (const unsigned int c : rows)
                 scope.rows.push_back({k, c});
+        scope.free = std::move(free);
         return scope;
     }
 
     SmootherNlp::Scope SmootherNlp::Scope::screened(const Trajectory &center,
                                                     const std::vector<FormationConstraintPtr> &constraints,
-                                                    double positionBox, double quaternionBox, double slack)
+                                                    std::vector<unsigned int> free, double positionBox,
+                                                    double quaternionBox, double slack)
     {
         Scope scope;
         scope.positionBox = positionBox;
         scope.quaternionBox = quaternionBox;
-        for (unsigned int i = 0; i < center.numSpacecraft(); ++i)
-            scope.free.push_back(i);
         // |q - q0| <= 2 quaternionBox (four components); between unit quaternions |q - q0| = 2 sin(phi / 4).
-        const std::vector<double> move(center.numSpacecraft(), std::sqrt(3.0) * positionBox);
-        const std::vector<double> turn(center.numSpacecraft(), 4.0 * std::asin(std::min(1.0, quaternionBox)));
+        std::vector<double> move(center.numSpacecraft(), 0.0), turn(center.numSpacecraft(), 0.0);
+        std::vector<bool> isFree(center.numSpacecraft(), false);
+        for (const unsigned int i : free)
+        {
+            isFree[i] = true;
+            move[i] = std::sqrt(3.0) * positionBox;
+            turn[i] = 4.0 * std::asin(std::min(1.0, quaternionBox));
+        }
+        std::vector<unsigned int> candidates;
+        for (unsigned int c = 0; c < constraints.size(); ++c)
+            for (const unsigned int i : constraints[c]->spacecraft())
+                if (isFree[i])
+                {
+                    candidates.push_back(c);
+                    break;
+                }
         for (unsigned int k = 2; k < center.numSteps(); ++k)
         {
             const FormationSnapshot snapshot = center.snapshot(k);
-            for (unsigned int c = 0; c < constraints.size(); ++c)
+            for (const unsigned int c : candidates)
                 if (constraints[c]->margin(snapshot, ConstraintLimit::Safe) <=
                     constraints[c]->stepBound(snapshot, move, turn) + slack)
                     scope.rows.push_back({k, c});
         }
+        scope.free = std::move(free);
         return scope;
     }
 
@@ -133,9 +142,9 @@ namespace ompl_formation
             std::sort(pattern.begin(), pattern.end());
             pattern.erase(std::unique(pattern.begin(), pattern.end()), pattern.end());
         }
-        slackBase_ = static_cast<std::size_t>(numSteps_ + 1) * numFree_ * 7;
+        splitBase_ = static_cast<std::size_t>(numSteps_ + 1) * numFree_ * 7;
         numVariables_ =
-            slackBase_ + (cost_ == CostType::L1 ? static_cast<std::size_t>(numSteps_) * numFree_ * 6 : 0);
+            splitBase_ + (cost_ == CostType::L1 ? static_cast<std::size_t>(numSteps_) * numFree_ * 12 : 0);
         // The fixed spacecraft's entries of the snapshots never change.
         snapshots_.resize(numSteps_ + 1);
         for (unsigned int k = 0; k <= numSteps_; ++k)
@@ -267,19 +276,19 @@ namespace ompl_formation
             {
                 const unsigned int span = k + 2 <= numSteps_ ? 3 : 2;
                 for (unsigned int s = 0; s < numFree_; ++s)
-                    for (unsigned int c = 0; c < 6; ++c)
-                        for (int sign = 0; sign < 2; ++sign, ++row)
+                    for (unsigned int c = 0; c < 6; ++c, ++row)
+                    {
+                        add(row, positivePart(k, s, c));
+                        add(row, negativePart(k, s, c));
+                        for (unsigned int m = 0; m < span; ++m)
                         {
-                            add(row, slack(k, s, c));
-                            for (unsigned int m = 0; m < span; ++m)
-                            {
-                                if (c < 3)
-                                    add(row, var(k + m, s, c));
-                                else
-                                    for (unsigned int d = 3; d < 7; ++d)
-                                        add(row, var(k + m, s, d));
-                            }
+                            if (c < 3)
+                                add(row, var(k + m, s, c));
+                            else
+                                for (unsigned int d = 3; d < 7; ++d)
+                                    add(row, var(k + m, s, d));
                         }
+                    }
             }
         numRows_ = row;
     }
@@ -346,7 +355,7 @@ namespace ompl_formation
                     }
                 }
             }
-        for (std::size_t v = slackBase_; v < numVariables_; ++v)
+        for (std::size_t v = splitBase_; v < numVariables_; ++v)
         {
             x_l[v] = 0.0;
             x_u[v] = unbounded;
@@ -354,7 +363,7 @@ namespace ompl_formation
         for (std::size_t r = 0; r < numRows_; ++r)
         {
             g_l[r] = r < unitRows_ ? 1.0 : 0.0;
-            g_u[r] = r < unitRows_ ? 1.0 : unbounded;
+            g_u[r] = r < unitRows_ ? 1.0 : r < unitRows_ + rows_.size() ? unbounded : 0.0;
         }
         return true;
     }
@@ -377,11 +386,13 @@ namespace ompl_formation
                 for (unsigned int f = 0; f < numFree_; ++f)
                 {
                     const SpacecraftSample &s = solution_.at(k, free_[f]);
-                    // Strictly inside a >= |u|: the interior-point method starts off the boundary.
+                    // u = p - n strictly inside p, n >= 0: the interior-point method starts off the boundary.
                     for (unsigned int c = 0; c < 3; ++c)
                     {
-                        x[slack(k, f, c)] = std::abs(s.force(c)) + 1e-4;
-                        x[slack(k, f, 3 + c)] = std::abs(s.torque(c)) + 1e-4;
+                        x[positivePart(k, f, c)] = std::max(s.force(c), 0.0) + 1e-4;
+                        x[negativePart(k, f, c)] = std::max(-s.force(c), 0.0) + 1e-4;
+                        x[positivePart(k, f, 3 + c)] = std::max(s.torque(c), 0.0) + 1e-4;
+                        x[negativePart(k, f, 3 + c)] = std::max(-s.torque(c), 0.0) + 1e-4;
                     }
                 }
         return true;
@@ -391,7 +402,7 @@ namespace ompl_formation
     {
         double sum = 0.0;
         if (cost_ == CostType::L1)
-            for (std::size_t v = slackBase_; v < numVariables_; ++v)
+            for (std::size_t v = splitBase_; v < numVariables_; ++v)
                 sum += x[v];
         else
         {
@@ -408,7 +419,7 @@ namespace ompl_formation
         std::fill(grad_f, grad_f + numVariables_, 0.0);
         if (cost_ == CostType::L1)
         {
-            std::fill(grad_f + slackBase_, grad_f + numVariables_, dt_);
+            std::fill(grad_f + splitBase_, grad_f + numVariables_, dt_);
             return true;
         }
         update(x);
@@ -445,9 +456,7 @@ namespace ompl_formation
                     for (unsigned int c = 0; c < 6; ++c)
                     {
                         const double u = c < 3 ? in.force(c) : in.torque(c - 3);
-                        const double a = x[slack(k, s, c)];
-                        g[row++] = a + u;
-                        g[row++] = a - u;
+                        g[row++] = u - x[positivePart(k, s, c)] + x[negativePart(k, s, c)];
                     }
                 }
         assert(row == numRows_);
@@ -491,18 +500,18 @@ namespace ompl_formation
                 {
                     const Inputs &in = inputs_[k * numFree_ + s];
                     for (unsigned int c = 0; c < 6; ++c)
-                        for (const double sign : {1.0, -1.0})
+                    {
+                        values[e++] = -1.0;
+                        values[e++] = 1.0;
+                        for (unsigned int m = 0; m < in.span; ++m)
                         {
-                            values[e++] = 1.0;
-                            for (unsigned int m = 0; m < in.span; ++m)
-                            {
-                                if (c < 3)
-                                    values[e++] = sign * in.forceCoeff[m];
-                                else
-                                    for (unsigned int d = 0; d < 4; ++d)
-                                        values[e++] = sign * in.torqueJac[m](c - 3, d);
-                            }
+                            if (c < 3)
+                                values[e++] = in.forceCoeff[m];
+                            else
+                                for (unsigned int d = 0; d < 4; ++d)
+                                    values[e++] = in.torqueJac[m](c - 3, d);
                         }
+                    }
                 }
         assert(e == entries_.size());
         return true;
@@ -531,13 +540,13 @@ namespace ompl_formation
         for (unsigned int k = 0; k < numSteps_; ++k)
             for (unsigned int s = 0; s < numFree_; ++s, ++block)
             {
-                // Torque terms: obj_factor dt |M|^2 (quadratic) or sum_c (lambda+ - lambda-) M_c (L1).
+                // Torque terms: obj_factor dt |M|^2 (quadratic) or sum_c lambda_c M_c (L1, the rows u - p +
+                // n).
                 Eigen::Vector3d mu = Eigen::Vector3d::Zero();
                 if (cost_ == CostType::L1)
                     for (unsigned int c = 0; c < 3; ++c)
                     {
-                        const std::size_t r = ((static_cast<std::size_t>(k) * numFree_ + s) * 6 + 3 + c) * 2;
-                        mu(c) = l1[r] - l1[r + 1];
+                        mu(c) = l1[(static_cast<std::size_t>(k) * numFree_ + s) * 6 + 3 + c];
                     }
                 const double weight = cost_ == CostType::L1 ? 1.0 : obj_factor;
                 addDifferencedHessian(

@@ -16,10 +16,10 @@ namespace ompl_formation
     /** \brief Ipopt adapter of IpoptSmoother (private). It optimizes the spacecraft of a Scope (all of
         them for the joint problem, one for the seed's per-spacecraft decomposition), the others staying
         as in the initial trajectory. Variable x[(k F + s) 7 + c] for the s-th free spacecraft (F of
-        them): c = 0..2 r(k), c = 3..6 q(k) (x, y, z, w), k = 0..K; for the L1 cost then 6 slacks per
-        (k < K, s): the components of T(k), then of M(k). Rows: |q|^2 = 1 at free points k = 2..K-1,
-        the safe margins of the Scope's (step, constraint) pairs, then (L1) a + u >= 0 and a - u >= 0
-        for every input component u. */
+        them): c = 0..2 r(k), c = 3..6 q(k) (x, y, z, w), k = 0..K; for the L1 cost then, per (k < K, s)
+        and input component u (T(k), then M(k)), its positive and negative parts p, n >= 0. Rows:
+        |q|^2 = 1 at free points k = 2..K-1, the safe margins of the Scope's (step, constraint) pairs,
+        then (L1) u - p + n = 0 for every input component; the L1 cost is dt sum (p + n). */
     class SmootherNlp : public Ipopt::TNLP
     {
       public:
@@ -50,21 +50,21 @@ namespace ompl_formation
             double positionBox{std::numeric_limits<double>::infinity()};
             double quaternionBox{std::numeric_limits<double>::infinity()};
 
-            /** \brief Every spacecraft, every constraint at every free point k = 2..K-1. */
-            static Scope whole(unsigned int numSpacecraft, unsigned int numSteps,
-                               const std::vector<FormationConstraintPtr> &constraints);
-            /** \brief Spacecraft \a i alone, with the constraints that involve it. */
-            static Scope spacecraft(unsigned int i, unsigned int numSteps,
+            /** \brief The spacecraft \a free (increasing), every constraint that involves one of them at
+                every free point k = 2..K-1 (all spacecraft: the whole NLP). */
+            static Scope unscreened(std::vector<unsigned int> free, unsigned int numSteps,
                                     const std::vector<FormationConstraintPtr> &constraints);
-            /** \brief Every spacecraft inside the box (\a positionBox, \a quaternionBox) around
-                \a center, with only the rows that can become active in it: constraint c at point k is
-                left out when its safe margin at \a center exceeds c.stepBound() for moves of
-                sqrt(3) positionBox and turns of 4 asin(min(1, quaternionBox)) (the largest turn between
-                unit quaternions 2 quaternionBox apart), plus \a slack. Inside the box a left-out
-                constraint therefore stays met. */
+            /** \brief The spacecraft \a free (increasing) inside the box (\a positionBox, \a quaternionBox)
+                around \a center, the others fixed, with only the rows that can become active in it:
+                constraint c (involving a free spacecraft) at point k is left out when its safe margin at
+                \a center exceeds c.stepBound() for moves of sqrt(3) positionBox and turns of
+                4 asin(min(1, quaternionBox)) (the largest turn between unit quaternions 2 quaternionBox
+                apart) of the free spacecraft, plus \a slack. Inside the box a left-out constraint
+                therefore stays met. */
             static Scope screened(const Trajectory &center,
-                                  const std::vector<FormationConstraintPtr> &constraints, double positionBox,
-                                  double quaternionBox, double slack);
+                                  const std::vector<FormationConstraintPtr> &constraints,
+                                  std::vector<unsigned int> free, double positionBox, double quaternionBox,
+                                  double slack);
         };
 
         SmootherNlp(const Trajectory &initial, const std::vector<FormationConstraintPtr> &constraints,
@@ -133,9 +133,14 @@ namespace ompl_formation
         {
             return (static_cast<std::size_t>(k) * numFree_ + s) * 7 + c;
         }
-        std::size_t slack(unsigned int k, unsigned int s, unsigned int c) const
+        /** The variables p and n of input component c (0..2 force, 3..5 torque) of step k, u = p - n. */
+        std::size_t positivePart(unsigned int k, unsigned int s, unsigned int c) const
         {
-            return slackBase_ + (static_cast<std::size_t>(k) * numFree_ + s) * 6 + c;
+            return splitBase_ + ((static_cast<std::size_t>(k) * numFree_ + s) * 6 + c) * 2;
+        }
+        std::size_t negativePart(unsigned int k, unsigned int s, unsigned int c) const
+        {
+            return positivePart(k, s, c) + 1;
         }
         /** Position of spacecraft i (free or not) at point k. */
         Eigen::Vector3d position(const double *x, unsigned int k, unsigned int i) const
@@ -191,7 +196,7 @@ namespace ompl_formation
         std::vector<std::vector<unsigned int>> constraintCoordinates_;
         unsigned int numSpacecraft_, numFree_, numSteps_;
         double dt_;
-        std::size_t slackBase_, numVariables_{0}, numRows_{0};
+        std::size_t splitBase_, numVariables_{0}, numRows_{0};
         std::size_t unitRows_{0};
         std::vector<Entry> entries_;
         std::vector<Entry> hessianEntries_;

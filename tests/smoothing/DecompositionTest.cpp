@@ -89,6 +89,19 @@ TEST_CASE(
         checkSound(lazy);
         CHECK(lazy.status.find("round") != std::string::npos);
         CHECK(lazy.costAfter <= joint.costAfter * (1.0 + 1e-3));
+
+        // Automatic above the joint limit: sweeps whose per-spacecraft NLPs add rows lazily. Each NLP
+        // ends at a KKT point of that spacecraft's NLP with every row, so the sweeps reach the cost of
+        // the sweeps with every row (not necessarily the same point).
+        const SmoothingResult lazySweeps = smooth(setup, initial,
+                                                  [](IpoptSmoother &s)
+                                                  {
+                                                      s.setScreeningLimit(1);
+                                                      s.setJointLimit(1);
+                                                  });
+        checkSound(lazySweeps);
+        CHECK(lazySweeps.status.find("(lazy rows), converged") != std::string::npos);
+        CHECK(lazySweeps.costAfter <= sweeps.costAfter * (1.0 + 1e-2));
     }
 }
 
