@@ -174,10 +174,10 @@ namespace ompl_formation
       private:
         /** The Ipopt application of one optimize() call (IpoptSmoother.cpp: keeps Ipopt out of here). */
         struct Session;
-        /** Rounds from \a from, at most getMaxRounds(): \a solveRound solves the next from the last
-            accepted one, until its solution is \a final or it does not converge. */
+        /** Rounds from \a from, at most getMaxRounds(): \a solveRound solves round number \a round
+            (from 1) from the last accepted one, until its solution is \a final or it does not converge. */
         Candidate rounds(Session &session, const Trajectory &from,
-                         const std::function<Candidate(const Candidate &current)> &solveRound,
+                         const std::function<Candidate(const Candidate &current, int round)> &solveRound,
                          const std::function<bool(const Trajectory &solution)> &final);
         /** Trust-region rounds over \a free (boxed rounds, see setBoxedRounds()). */
         Candidate boxedRounds(Session &session, const Trajectory &initial,

@@ -265,7 +265,7 @@ namespace ompl_formation
 
     Smoother::Candidate IpoptSmoother::rounds(
         Session &session, const Trajectory &from,
-        const std::function<Candidate(const Candidate &current)> &solveRound,
+        const std::function<Candidate(const Candidate &current, int round)> &solveRound,
         const std::function<bool(const Trajectory &solution)> &final)
     {
         Candidate current{from, "", 0, false};
@@ -273,7 +273,7 @@ namespace ompl_formation
         while (count < maxRounds_ && !session.expired())
         {
             ++count;
-            Candidate round = solveRound(current);
+            Candidate round = solveRound(current, count);
             current.iterations += round.iterations;
             current.status = round.status;
             if (!round.converged)
@@ -301,7 +301,7 @@ namespace ompl_formation
         // the box is a local optimum of the whole NLP.
         return rounds(
             session, initial,
-            [&](const Candidate &current)
+            [&](const Candidate &current, int)
             {
                 return session.solve(current.trajectory,
                                      SmootherNlp::Scope::screened(current.trajectory, constraints(), free,
@@ -319,11 +319,10 @@ namespace ompl_formation
         // an earlier round kept, no box; done when no row left out is violated at the points, which
         // makes the solution a KKT point of the NLP with every row.
         std::vector<SmootherNlp::PathRow> kept;  // ordered
-        bool firstRound = true;
         const SmootherNlp::Scope all = SmootherNlp::Scope::unscreened(free, from.numSteps(), constraints());
         return rounds(
             session, from,
-            [&](const Candidate &current)
+            [&](const Candidate &current, int round)
             {
                 SmootherNlp::Scope scope = SmootherNlp::Scope::screened(
                     current.trajectory, constraints(), free, region, attitudeTrustRegion_, 0.0);
@@ -336,25 +335,31 @@ namespace ompl_formation
                 // Warm from the last solution, which violates the rows just added; if Ipopt does not
                 // recover from that (local infeasibility, seen in the per-spacecraft NLPs), once more
                 // from the start, which meets every row.
-                Candidate round =
+                Candidate solution =
                     session.solve(current.trajectory, scope, offset(progress, current.iterations));
-                const bool first = std::exchange(firstRound, false);
-                if (!round.converged && !first && !session.expired())
+                if (!solution.converged && round > 1 && !session.expired())
                 {
-                    const int failed = round.iterations;
-                    round =
+                    const int failed = solution.iterations;
+                    solution =
                         session.solve(from, std::move(scope), offset(progress, current.iterations + failed));
-                    round.iterations += failed;
+                    solution.iterations += failed;
                 }
-                return round;
+                return solution;
             },
             [&](const Trajectory &solution)
             {
+                // all.rows are ordered by step: one snapshot per step.
+                FormationSnapshot snapshot;
+                unsigned int step = 0;
                 for (const SmootherNlp::PathRow &row : all.rows)
-                    if (!std::binary_search(kept.begin(), kept.end(), row) &&
-                        constraints()[row.constraint]->margin(solution.snapshot(row.step),
-                                                              ConstraintLimit::Safe) < 0.0)
+                {
+                    if (std::binary_search(kept.begin(), kept.end(), row))
+                        continue;
+                    if (row.step != step)
+                        snapshot = solution.snapshot(step = row.step);
+                    if (constraints()[row.constraint]->margin(snapshot, ConstraintLimit::Safe) < 0.0)
                         return false;
+                }
                 return true;
             });
     }
@@ -368,7 +373,7 @@ namespace ompl_formation
         for (unsigned int i = 0; i < numSpacecraft; ++i)
         {
             std::vector<FormationConstraintPtr> involving;
-            for (const unsigned int c : SmootherNlp::involving(i, constraints()))
+            for (const unsigned int c : SmootherNlp::involving({i}, constraints()))
                 involving.push_back(constraints()[c]);
             local.emplace_back(std::move(involving), initial.snapshot(0), initial.snapshot(numSteps),
                                lowerBound(), upperBound());

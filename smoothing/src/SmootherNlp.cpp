@@ -17,16 +17,17 @@ namespace ompl_formation
         }
     }  // namespace
 
-    std::vector<unsigned int> SmootherNlp::involving(unsigned int i,
+    std::vector<unsigned int> SmootherNlp::involving(const std::vector<unsigned int> &free,
                                                      const std::vector<FormationConstraintPtr> &constraints)
     {
         std::vector<unsigned int> out;
         for (unsigned int c = 0; c < constraints.size(); ++c)
-        {
-            const std::vector<unsigned int> involved = constraints[c]->spacecraft();
-            if (std::find(involved.begin(), involved.end(), i) != involved.end())
-                out.push_back(c);
-        }
+            for (const unsigned int i : constraints[c]->spacecraft())
+                if (std::binary_search(free.begin(), free.end(), i))
+                {
+                    out.push_back(c);
+                    break;
+                }
         return out;
     }
 
@@ -34,14 +35,7 @@ namespace ompl_formation
                                                       const std::vector<FormationConstraintPtr> &constraints)
     {
         Scope scope;
-        std::vector<unsigned int> rows;
-        for (unsigned int c = 0; c < constraints.size(); ++c)
-            for (const unsigned int i : constraints[c]->spacecraft())
-                if (std::binary_search(free.begin(), free.end(), i))
-                {
-                    rows.push_back(c);
-                    break;
-                }
+        const std::vector<unsigned int> rows = involving(free, constraints);
         for (unsigned int k = 2; k < numSteps; ++k)
             for (const unsigned int c : rows)
                 scope.rows.push_back({k, c});
@@ -59,21 +53,12 @@ namespace ompl_formation
         scope.quaternionBox = quaternionBox;
         // |q - q0| <= 2 quaternionBox (four components); between unit quaternions |q - q0| = 2 sin(phi / 4).
         std::vector<double> move(center.numSpacecraft(), 0.0), turn(center.numSpacecraft(), 0.0);
-        std::vector<bool> isFree(center.numSpacecraft(), false);
         for (const unsigned int i : free)
         {
-            isFree[i] = true;
             move[i] = std::sqrt(3.0) * positionBox;
             turn[i] = 4.0 * std::asin(std::min(1.0, quaternionBox));
         }
-        std::vector<unsigned int> candidates;
-        for (unsigned int c = 0; c < constraints.size(); ++c)
-            for (const unsigned int i : constraints[c]->spacecraft())
-                if (isFree[i])
-                {
-                    candidates.push_back(c);
-                    break;
-                }
+        const std::vector<unsigned int> candidates = involving(free, constraints);
         for (unsigned int k = 2; k < center.numSteps(); ++k)
         {
             const FormationSnapshot snapshot = center.snapshot(k);

@@ -35,8 +35,9 @@ namespace ompl_formation
             }
         };
 
-        /** \brief Indices of the \a constraints that involve spacecraft \a i. */
-        static std::vector<unsigned int> involving(unsigned int i,
+        /** \brief Indices of the \a constraints that involve one of the spacecraft \a free
+            (increasing). */
+        static std::vector<unsigned int> involving(const std::vector<unsigned int> &free,
                                                    const std::vector<FormationConstraintPtr> &constraints);
 
         /** \brief What is optimized: the spacecraft \a free (indices, increasing), the path
