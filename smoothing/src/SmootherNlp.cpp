@@ -162,16 +162,22 @@ namespace ompl_formation
             {
                 const auto row = static_cast<Ipopt::Index>(std::max(block.vars[a], block.vars[b]));
                 const auto col = static_cast<Ipopt::Index>(std::min(block.vars[a], block.vars[b]));
-                block.slots[a * (a + 1) / 2 + b] = hessianEntries_.size();
-                hessianEntries_.push_back({row, col});
+                const std::size_t key = static_cast<std::size_t>(row) * numVariables_ + col;
+                const auto [slot, added] = hessianSlots_.try_emplace(key, hessianEntries_.size());
+                if (added)
+                    hessianEntries_.push_back({row, col});
+                block.slots[a * (a + 1) / 2 + b] = slot->second;
             }
         return block;
     }
 
     void SmootherNlp::buildHessianStructure()
     {
-        // Blocks overlap; each gets its own slots and Ipopt sums duplicate entries.
+        // Blocks overlap (the collision rows of one step share positions): overlapping entries share a
+        // slot, since Ipopt hands duplicates on to MUMPS, which sorts and assembles them at every
+        // factorization.
         hessianEntries_.clear();
+        hessianSlots_.clear();
         for (unsigned int k = 0; k < numSteps_; ++k)
         {
             const unsigned int span = k + 2 <= numSteps_ ? 3 : 2;
@@ -188,6 +194,7 @@ namespace ompl_formation
         }
         for (std::size_t r = 0; r < rows_.size(); ++r)
             pathBlocks_.push_back(makeBlock(rowVariables(r)));
+        hessianSlots_ = {};
     }
 
     template <typename Gradient>

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <limits>
+#include <unordered_map>
 #include <vector>
 
 namespace ompl_formation
@@ -201,6 +202,8 @@ namespace ompl_formation
         std::size_t unitRows_{0};
         std::vector<Entry> entries_;
         std::vector<Entry> hessianEntries_;
+        /** While the structure is built: slot of entry (row, col) at key row * numVariables_ + col. */
+        std::unordered_map<std::size_t, std::size_t> hessianSlots_;
         std::vector<HessianBlock> inputBlocks_, positionBlocks_, pathBlocks_;
         std::vector<double> work_;
         // Cache of the last point.
