@@ -5,11 +5,11 @@
 // per run. With --nodes, instead the seed's section 2.4 comparison: for each K, Ipopt from no initial guess
 // (straight lines at the parabolic/constant profile: the analog of DIDO) against smoothing the plan,
 // quadratic cost. Method "multistart": the best of 5 Ipopt runs from perturbed warm starts (seed --seed), the
-// reference of the 2% goal. Usage: smoother-benchmark [--plan-time S] [--seed N] [--cost
-// l1|quadratic|both]
+// reference of the 2% goal. --cold: IpoptSmoother::setWarmStarts(false). Usage: smoother-benchmark
+// [--plan-time S] [--seed N] [--cost l1|quadratic|both]
 //                           [--hessian exact|lbfgs|both] [--methods
 //                           ipopt,joint,sweep,slp,simplifier,multistart]
-//                           [--trust-region L|inf [--lazy-rows]] [--attitude-trust-region Q]
+//                           [--trust-region L|inf [--lazy-rows]] [--attitude-trust-region Q] [--cold]
 //                           [--nodes 8,15,20,30,40,50 [--runs N]] [--ipopt-int|--ipopt-num|--ipopt-str
 //                           NAME=VALUE]... SCENARIO.yaml...
 #include "ompl_formation/planners/ConnectorRRT.h"
@@ -50,6 +50,7 @@ namespace
         std::vector<std::pair<std::string, double>> ipoptNumbers;
         double trustRegion{-1.0}, attitudeTrustRegion{-1.0};
         bool lazyRows{false};
+        bool cold{false};
         std::vector<std::pair<std::string, std::string>> ipoptStrings;
         std::vector<std::string> scenarios;
     };
@@ -72,6 +73,8 @@ namespace
                 o.trustRegion = std::stod(next());
             else if (arg == "--lazy-rows")
                 o.lazyRows = true;
+            else if (arg == "--cold")
+                o.cold = true;
             else if (arg == "--attitude-trust-region")
                 o.attitudeTrustRegion = std::stod(next());
             else if (arg == "--runs")
@@ -373,6 +376,7 @@ int main(int argc, char **argv)
                             if (o.attitudeTrustRegion > 0.0)
                                 smoother.setAttitudeTrustRegion(o.attitudeTrustRegion);
                             smoother.setBoxedRounds(!o.lazyRows);
+                            smoother.setWarmStarts(!o.cold);
                             if (method == "sweep")
                                 smoother.setDecomposition(IpoptSmoother::Decomposition::PerSpacecraft);
                             else if (method == "joint")

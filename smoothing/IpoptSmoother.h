@@ -119,6 +119,13 @@ namespace ompl_formation
         void setSweepTolerance(double tolerance);
         /** \brief See setSweepTolerance(). */
         double getSweepTolerance() const { return sweepTolerance_; }
+        /** \brief Whether an NLP of the lazy rounds or the sweeps starts from the multipliers of the last
+            NLP over the same spacecraft (Ipopt's warm_start_init_point; rows the last NLP lacked start at
+            0), and a sweep's lazy rows from the rows the spacecraft's last sweep kept; default true
+            (diagonal_to_star_16's lazy sweeps: 1387 -> 802 iterations, same cost). */
+        void setWarmStarts(bool warm) { warmStarts_ = warm; }
+        /** \brief See setWarmStarts(). */
+        bool getWarmStarts() const { return warmStarts_; }
         /** \brief Wall-clock limit of the whole optimization (all sweeps), s; passed to Ipopt as
             max_cpu_time for what is left; default 120. */
         void setTimeLimit(double seconds);
@@ -182,9 +189,12 @@ namespace ompl_formation
         /** Trust-region rounds over \a free (boxed rounds, see setBoxedRounds()). */
         Candidate boxedRounds(Session &session, const Trajectory &initial,
                               const std::vector<unsigned int> &free);
-        /** Rounds of lazily added rows over \a free, screened with the trust region \a region. */
+        /** Rows kept and multipliers of the lazy rounds of one set of free spacecraft (IpoptSmoother.cpp). */
+        struct LazyState;
+        /** Rounds of lazily added rows over \a free, screened with the trust region \a region, starting
+            from and updating \a state (the sweeps carry it from one sweep to the next). */
         Candidate lazyRounds(Session &session, const Trajectory &from, const std::vector<unsigned int> &free,
-                             double region, const SmootherProgress &progress);
+                             double region, const SmootherProgress &progress, LazyState &state);
         /** The seed's sweeps, one NLP per spacecraft; lazy rows if \a region is finite. */
         Candidate sweeps(Session &session, const Trajectory &initial, double region);
 
@@ -198,6 +208,7 @@ namespace ompl_formation
         double attitudeTrustRegion_{0.2};
         int maxRounds_{20};
         bool boxedRounds_{true};
+        bool warmStarts_{true};
         double sweepTolerance_{1e-4};
         double tolerance_{1e-8};
         double timeLimit_{120.0};

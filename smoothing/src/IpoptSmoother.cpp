@@ -197,17 +197,33 @@ namespace ompl_formation
         }
         bool expired() const { return elapsed() >= timeLimit; }
 
-        /** One NLP over the spacecraft of \a scope, within what is left of the time limit. */
-        Candidate solve(const Trajectory &from, SmootherNlp::Scope scope, SmootherProgress progress)
+        /** One NLP over the spacecraft of \a scope, within what is left of the time limit; its
+            multipliers start from \a warm if that is given and fits (an earlier solution of an NLP over
+            the same spacecraft), and end in \a duals if that is given (may be \a warm). */
+        Candidate solve(const Trajectory &from, SmootherNlp::Scope scope, SmootherProgress progress,
+                        const SmootherNlp::Duals *warm = nullptr, SmootherNlp::Duals *duals = nullptr)
         {
-            app->Options()->SetNumericValue("max_cpu_time", std::max(1e-3, timeLimit - elapsed()));
+            Ipopt::OptionsList &options = *app->Options();
+            options.SetNumericValue("max_cpu_time", std::max(1e-3, timeLimit - elapsed()));
             Ipopt::SmartPtr<SmootherNlp> nlp =
                 new SmootherNlp(from, constraints, lower, upper, cost, std::move(progress), std::move(scope));
+            const bool warmed = warm != nullptr && nlp->setWarmStart(*warm);
+            options.SetStringValue("warm_start_init_point", warmed ? "yes" : "no");
             const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
+            if (duals != nullptr)
+                *duals = nlp->duals();
             boxActive = nlp->boxActive();
             return Candidate{nlp->solution(), "ipopt: " + statusName(status), nlp->iterations(),
                              status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level};
         }
+    };
+
+    /** What the lazy rounds of one set of free spacecraft carry over: the rows kept (ordered) and the
+        multipliers of the last solution. */
+    struct IpoptSmoother::LazyState
+    {
+        std::vector<SmootherNlp::PathRow> kept;
+        SmootherNlp::Duals duals;
     };
 
     Smoother::Candidate IpoptSmoother::optimize(const Trajectory &initial)
@@ -259,8 +275,10 @@ namespace ompl_formation
             return session.solve(initial,
                                  SmootherNlp::Scope::unscreened(everyone, initial.numSteps(), constraints()),
                                  getProgressCallback());
-        return boxed ? boxedRounds(session, initial, everyone)
-                     : lazyRounds(session, initial, everyone, region, getProgressCallback());
+        if (boxed)
+            return boxedRounds(session, initial, everyone);
+        LazyState state;
+        return lazyRounds(session, initial, everyone, region, getProgressCallback(), state);
     }
 
     Smoother::Candidate IpoptSmoother::rounds(
@@ -313,12 +331,12 @@ namespace ompl_formation
 
     Smoother::Candidate IpoptSmoother::lazyRounds(Session &session, const Trajectory &from,
                                                   const std::vector<unsigned int> &free, double region,
-                                                  const SmootherProgress &progress)
+                                                  const SmootherProgress &progress, LazyState &state)
     {
         // Each round: the rows screened with the trust region around the last solution plus every row
         // an earlier round kept, no box; done when no row left out is violated at the points, which
         // makes the solution a KKT point of the NLP with every row.
-        std::vector<SmootherNlp::PathRow> kept;  // ordered
+        std::vector<SmootherNlp::PathRow> &kept = state.kept;
         const SmootherNlp::Scope all = SmootherNlp::Scope::unscreened(free, from.numSteps(), constraints());
         return rounds(
             session, from,
@@ -335,13 +353,18 @@ namespace ompl_formation
                 // Warm from the last solution, which violates the rows just added; if Ipopt does not
                 // recover from that (local infeasibility, seen in the per-spacecraft NLPs), once more
                 // from the start, which meets every row.
+                if (!warmStarts_)
+                    state.duals = {};
+                const bool warmed = !state.duals.empty();
                 Candidate solution =
-                    session.solve(current.trajectory, scope, offset(progress, current.iterations));
-                if (!solution.converged && round > 1 && !session.expired())
+                    session.solve(current.trajectory, scope, offset(progress, current.iterations),
+                                  &state.duals, &state.duals);
+                if (!solution.converged && (round > 1 || warmed) && !session.expired())
                 {
                     const int failed = solution.iterations;
                     solution =
-                        session.solve(from, std::move(scope), offset(progress, current.iterations + failed));
+                        session.solve(from, std::move(scope), offset(progress, current.iterations + failed),
+                                      nullptr, &state.duals);
                     solution.iterations += failed;
                 }
                 return solution;
@@ -379,6 +402,8 @@ namespace ompl_formation
                                lowerBound(), upperBound());
             local.back().setSubSamples(getVerifier().getSubSamples());
         }
+        // Per spacecraft, what its next sweep starts from: the rows it needed and its multipliers.
+        std::vector<LazyState> states(numSpacecraft);
         Candidate current{initial, "", 0, false};
         double cost = SmoothingCost::evaluate(initial, getCostType());
         int sweepCount = 0, solved = 0;
@@ -389,12 +414,15 @@ namespace ompl_formation
             ++sweepCount;
             for (unsigned int i = 0; i < numSpacecraft && !timedOut; ++i)
             {
+                LazyState &state = states[i];
+                if (!warmStarts_)
+                    state = {};
                 Candidate move =
                     std::isfinite(region)
-                        ? lazyRounds(session, current.trajectory, {i}, region, nullptr)
+                        ? lazyRounds(session, current.trajectory, {i}, region, nullptr, state)
                         : session.solve(current.trajectory,
-                                        SmootherNlp::Scope::unscreened({i}, numSteps, constraints()),
-                                        nullptr);
+                                        SmootherNlp::Scope::unscreened({i}, numSteps, constraints()), nullptr,
+                                        &state.duals, &state.duals);
                 current.iterations += move.iterations;
                 timedOut = session.expired();
                 const double moved = SmoothingCost::evaluate(move.trajectory, getCostType());
@@ -403,6 +431,8 @@ namespace ompl_formation
                     current.trajectory = std::move(move.trajectory);
                     cost = moved;
                 }
+                else
+                    state.duals = {};  // they belong to the move not taken
                 if (getProgressCallback())
                     getProgressCallback()(solved, cost, 0.0);
                 ++solved;

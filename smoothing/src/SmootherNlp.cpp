@@ -361,10 +361,10 @@ namespace ompl_formation
     }
 
     bool SmootherNlp::get_starting_point(Ipopt::Index, bool init_x, Ipopt::Number *x, bool init_z,
-                                         Ipopt::Number *, Ipopt::Number *, Ipopt::Index, bool init_lambda,
-                                         Ipopt::Number *)
+                                         Ipopt::Number *z_L, Ipopt::Number *z_U, Ipopt::Index,
+                                         bool init_lambda, Ipopt::Number *lambda)
     {
-        if (init_z || init_lambda || !init_x)
+        if (!init_x || ((init_z || init_lambda) && !warmStart(z_L, z_U, lambda)))
             return false;
         for (unsigned int k = 0; k <= numSteps_; ++k)
             for (unsigned int f = 0; f < numFree_; ++f)
@@ -387,6 +387,35 @@ namespace ompl_formation
                         x[negativePart(k, f, 3 + c)] = std::max(-s.torque(c), 0.0) + 1e-4;
                     }
                 }
+        return true;
+    }
+
+    bool SmootherNlp::setWarmStart(Duals duals)
+    {
+        const std::size_t splitRows = numRows_ - unitRows_ - rows_.size();
+        if (duals.lowerBound.size() != numVariables_ || duals.upperBound.size() != numVariables_ ||
+            duals.unit.size() != unitRows_ || duals.split.size() != splitRows ||
+            duals.path.size() != duals.rows.size())
+            return false;
+        warm_ = std::move(duals);
+        return true;
+    }
+
+    bool SmootherNlp::warmStart(double *z_L, double *z_U, double *lambda) const
+    {
+        if (warm_.empty())
+            return false;
+        std::copy(warm_.lowerBound.begin(), warm_.lowerBound.end(), z_L);
+        std::copy(warm_.upperBound.begin(), warm_.upperBound.end(), z_U);
+        std::copy(warm_.unit.begin(), warm_.unit.end(), lambda);
+        for (std::size_t r = 0; r < rows_.size(); ++r)
+        {
+            const auto found = std::lower_bound(warm_.rows.begin(), warm_.rows.end(), rows_[r]);
+            const bool kept = found != warm_.rows.end() && !(rows_[r] < *found);
+            lambda[unitRows_ + r] =
+                kept ? warm_.path[static_cast<std::size_t>(found - warm_.rows.begin())] : 0.0;
+        }
+        std::copy(warm_.split.begin(), warm_.split.end(), lambda + unitRows_ + rows_.size());
         return true;
     }
 
@@ -609,13 +638,23 @@ namespace ompl_formation
     }
 
     void SmootherNlp::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index, const Ipopt::Number *x,
-                                        const Ipopt::Number *, const Ipopt::Number *, Ipopt::Index,
-                                        const Ipopt::Number *, const Ipopt::Number *, Ipopt::Number,
+                                        const Ipopt::Number *z_L, const Ipopt::Number *z_U, Ipopt::Index,
+                                        const Ipopt::Number *, const Ipopt::Number *lambda, Ipopt::Number,
                                         const Ipopt::IpoptData *, Ipopt::IpoptCalculatedQuantities *)
     {
         status_ = status;
         if (x == nullptr)
             return;
+        if (z_L != nullptr && z_U != nullptr && lambda != nullptr)
+        {
+            const double *path = lambda + unitRows_, *split = path + rows_.size();
+            duals_.lowerBound.assign(z_L, z_L + numVariables_);
+            duals_.upperBound.assign(z_U, z_U + numVariables_);
+            duals_.unit.assign(lambda, path);
+            duals_.rows = rows_;
+            duals_.path.assign(path, split);
+            duals_.split.assign(split, lambda + numRows_);
+        }
         boxActive_ = false;
         for (unsigned int k = 2; k < numSteps_; ++k)
             for (unsigned int f = 0; f < numFree_; ++f)

@@ -10,6 +10,7 @@
 #include <array>
 #include <limits>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace ompl_formation
@@ -69,12 +70,30 @@ namespace ompl_formation
                                   double slack);
         };
 
+        /** \brief The multipliers of a solution, to warm-start (Ipopt's warm_start_init_point) an NLP over
+            the same free spacecraft with the same cost: per variable its lower and upper bound
+            multipliers, per row of the unit and split rows, per path row (ordered) its multiplier. */
+        struct Duals
+        {
+            std::vector<double> lowerBound, upperBound, unit, split;
+            std::vector<PathRow> rows;
+            std::vector<double> path;
+
+            bool empty() const { return lowerBound.empty(); }
+        };
+
         SmootherNlp(const Trajectory &initial, const std::vector<FormationConstraintPtr> &constraints,
                     const Eigen::Vector3d &lower, const Eigen::Vector3d &upper, CostType cost,
                     SmootherProgress progress, Scope scope);
 
         /** \brief The last point Ipopt reported (finalize_solution), rebuilt. */
         const Trajectory &solution() const { return solution_; }
+        /** \brief Start the multipliers from \a duals (the path rows they lack at 0) when Ipopt asks for
+            them (warm_start_init_point yes). False, and nothing set, if \a duals do not fit this NLP (an
+            NLP over other spacecraft, or with the other cost). */
+        bool setWarmStart(Duals duals);
+        /** \brief The multipliers of the last point Ipopt reported (finalize_solution). */
+        const Duals &duals() const { return duals_; }
         /** \brief Ipopt's final status. */
         Ipopt::SolverReturn status() const { return status_; }
         /** \brief Whether some free variable of the last point ended on the Scope's box (within
@@ -182,6 +201,8 @@ namespace ompl_formation
         /** The variables of path row r, in the order of its constraint's constraintCoordinates_. */
         std::vector<std::size_t> rowVariables(std::size_t r) const;
         bool isFree(unsigned int k) const { return k >= 2 && k < numSteps_; }
+        /** Writes warm_'s multipliers into Ipopt's arrays; false if there are none. */
+        bool warmStart(double *z_L, double *z_U, double *lambda) const;
 
         const Trajectory &initial_;
         const std::vector<FormationConstraintPtr> &constraints_;
@@ -212,6 +233,7 @@ namespace ompl_formation
         std::vector<Inputs> inputs_;
         std::vector<GradientEntry> scratch_;
         Trajectory solution_;
+        Duals warm_, duals_;
         Ipopt::SolverReturn status_{Ipopt::UNASSIGNED};
         int iterations_{0};
         double positionBox_, quaternionBox_;

@@ -32,6 +32,14 @@ namespace
         return tp.compute(path);
     }
 
+    /** A plan of \a setup's scenario (20 s), time-parameterized. */
+    Trajectory plannedTrajectory(FormationSetup &setup)
+    {
+        const auto path = smoothing_test::planned(setup, 20.0);
+        REQUIRE(path.getStateCount() >= 2);
+        return initialTrajectory(setup, path);
+    }
+
     SmoothingResult smooth(const FormationSetup &setup, const Trajectory &initial,
                            const std::function<void(IpoptSmoother &)> &configure)
     {
@@ -54,7 +62,7 @@ namespace
 
 TEST_CASE(
     "Per-spacecraft sweeps and screened trust-region rounds: feasible, converged, rounds no costlier than "
-    "joint",
+    "joint, warm-started sweeps cheaper than cold ones",
     "[smoothing]")
 {
     REQUIRE(seeded);
@@ -62,9 +70,7 @@ TEST_CASE(
     {
         INFO(name);
         FormationSetup setup(smoothing_test::scenario(name));
-        const auto path = smoothing_test::planned(setup, 20.0);
-        REQUIRE(path.getStateCount() >= 2);
-        const Trajectory initial = initialTrajectory(setup, path);
+        const Trajectory initial = plannedTrajectory(setup);
 
         const SmoothingResult joint = smooth(setup, initial, [](IpoptSmoother &) {});
         checkSound(joint);
@@ -102,6 +108,21 @@ TEST_CASE(
         checkSound(lazySweeps);
         CHECK(lazySweeps.status.find("(lazy rows), converged") != std::string::npos);
         CHECK(lazySweeps.costAfter <= sweeps.costAfter * (1.0 + 1e-2));
+
+        // They warm-start each spacecraft's NLP from its last multipliers and rows. Without that:
+        // measured 244 against 167 and 115 against 73 iterations, same cost (smoother-benchmark
+        // --methods sweep --trust-region 1 --lazy-rows [--cold]); misplaced multipliers would need as
+        // many iterations as a cold start, or fail and be retried cold.
+        const SmoothingResult cold = smooth(setup, initial,
+                                            [](IpoptSmoother &s)
+                                            {
+                                                s.setScreeningLimit(1);
+                                                s.setJointLimit(1);
+                                                s.setWarmStarts(false);
+                                            });
+        checkSound(cold);
+        CHECK(lazySweeps.iterations < 0.85 * cold.iterations);
+        CHECK(std::abs(lazySweeps.costAfter - cold.costAfter) <= 1e-3 * cold.costAfter);
     }
 }
 
@@ -112,9 +133,7 @@ TEST_CASE(
 {
     REQUIRE(seeded);
     FormationSetup setup(smoothing_test::scenario("coupled_maneuver"));
-    const auto path = smoothing_test::planned(setup, 20.0);
-    REQUIRE(path.getStateCount() >= 2);
-    const Trajectory initial = initialTrajectory(setup, path);
+    const Trajectory initial = plannedTrajectory(setup);
     constexpr double box = 0.05;
     const SmoothingResult r = smooth(setup, initial,
                                      [](IpoptSmoother &s)
