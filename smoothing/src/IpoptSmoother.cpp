@@ -199,9 +199,25 @@ namespace ompl_formation
 
         /** One NLP over the spacecraft of \a scope, within what is left of the time limit; its
             multipliers start from \a warm if that is given and fits (an earlier solution of an NLP over
-            the same spacecraft), and end in \a duals if that is given (may be \a warm). */
-        Candidate solve(const Trajectory &from, SmootherNlp::Scope scope, SmootherProgress progress,
+            the same spacecraft), and end in \a duals if that is given (may be \a warm). If Ipopt fails
+            from \a warm, once more from its own multiplier estimates. */
+        Candidate solve(const Trajectory &from, SmootherNlp::Scope scope, const SmootherProgress &progress,
                         const SmootherNlp::Duals *warm = nullptr, SmootherNlp::Duals *duals = nullptr)
+        {
+            if (warm == nullptr || warm->empty())
+                return attempt(from, std::move(scope), progress, nullptr, duals);
+            Candidate first = attempt(from, scope, progress, warm, duals);
+            if (first.converged || expired())
+                return first;
+            Candidate second =
+                attempt(from, std::move(scope), offset(progress, first.iterations), nullptr, duals);
+            second.iterations += first.iterations;
+            return second;
+        }
+
+        /** One Ipopt run of solve(). */
+        Candidate attempt(const Trajectory &from, SmootherNlp::Scope scope, SmootherProgress progress,
+                          const SmootherNlp::Duals *warm, SmootherNlp::Duals *duals)
         {
             Ipopt::OptionsList &options = *app->Options();
             options.SetNumericValue("max_cpu_time", std::max(1e-3, timeLimit - elapsed()));
@@ -355,11 +371,10 @@ namespace ompl_formation
                 // from the start, which meets every row.
                 if (!warmStarts_)
                     state.duals = {};
-                const bool warmed = !state.duals.empty();
                 Candidate solution =
                     session.solve(current.trajectory, scope, offset(progress, current.iterations),
                                   &state.duals, &state.duals);
-                if (!solution.converged && (round > 1 || warmed) && !session.expired())
+                if (!solution.converged && round > 1 && !session.expired())
                 {
                     const int failed = solution.iterations;
                     solution =
