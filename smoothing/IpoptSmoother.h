@@ -57,8 +57,9 @@ namespace ompl_formation
         /** \brief Joint, per-spacecraft or automatic; default Automatic, which takes, by the measurements
             of docs/smoothing.md (Results): up to getScreeningLimit() spacecraft (8) the joint NLP with every
             row (the fastest there); up to getJointLimit() (16) the joint NLP in rounds of lazily added
-            rows screened with a trust region of getLazyTrustRegion() (the joint NLP's cost or better,
-            3.4-7x faster than it on 16 spacecraft); above, the seed's per-spacecraft sweeps, each
+            rows screened with a trust region of getLazyTrustRegion() (against the joint NLP with every
+            row: the same cost and 1.9x faster on star_rotation_16 and diagonal_to_star_16, 1.8x slower
+            and 0.7% costlier on crossing_16); above, the seed's per-spacecraft sweeps, each
             spacecraft's NLP in rounds of lazily added rows screened the same way (from 32 on the joint NLP
             does not finish its first iterations in the time limit: its factorization grows like N^3).
             Joint uses getTrustRegion() and getBoxedRounds() as set, PerSpacecraft getTrustRegion(). */
