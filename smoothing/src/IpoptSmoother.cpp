@@ -200,12 +200,13 @@ namespace ompl_formation
         /** One NLP over the spacecraft of \a scope, within what is left of the time limit; its
             multipliers start from \a warm if that is given and fits (an earlier solution of an NLP over
             the same spacecraft), and end in \a duals if that is given (may be \a warm). If Ipopt fails
-            from \a warm, once more from its own multiplier estimates. */
+            from \a warm and \a retry is set, once more from its own multiplier estimates. */
         Candidate solve(const Trajectory &from, SmootherNlp::Scope scope, const SmootherProgress &progress,
-                        const SmootherNlp::Duals *warm = nullptr, SmootherNlp::Duals *duals = nullptr)
+                        const SmootherNlp::Duals *warm = nullptr, SmootherNlp::Duals *duals = nullptr,
+                        bool retry = true)
         {
-            if (warm == nullptr || warm->empty())
-                return attempt(from, std::move(scope), progress, nullptr, duals);
+            if (warm == nullptr || warm->empty() || !retry)
+                return attempt(from, std::move(scope), progress, warm, duals);
             Candidate first = attempt(from, scope, progress, warm, duals);
             if (first.converged || expired())
                 return first;
@@ -366,14 +367,15 @@ namespace ompl_formation
                                std::back_inserter(merged));
                 kept = merged;
                 scope.rows = std::move(merged);
-                // Warm from the last solution, which violates the rows just added; if Ipopt does not
-                // recover from that (local infeasibility, seen in the per-spacecraft NLPs), once more
-                // from the start, which meets every row.
+                // From round 2 on, warm from the last solution, which violates the rows just added; if
+                // Ipopt does not recover from that (local infeasibility, seen in the per-spacecraft
+                // NLPs), once more from the start, which meets every row. Round 1 starts there, and
+                // solve() itself retries a failure from warm multipliers.
                 if (!warmStarts_)
                     state.duals = {};
                 Candidate solution =
                     session.solve(current.trajectory, scope, offset(progress, current.iterations),
-                                  &state.duals, &state.duals);
+                                  &state.duals, &state.duals, round == 1);
                 if (!solution.converged && round > 1 && !session.expired())
                 {
                     const int failed = solution.iterations;
