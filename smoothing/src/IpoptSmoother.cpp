@@ -188,6 +188,8 @@ namespace ompl_formation
         const std::vector<FormationConstraintPtr> &constraints;
         Eigen::Vector3d lower, upper;
         CostType cost;
+        /** setWarmStarts(): whether solve() uses the multipliers it is given. */
+        bool warmStarts;
         /** Whether the last solution ended on its Scope's box. */
         bool boxActive{false};
 
@@ -197,21 +199,24 @@ namespace ompl_formation
         }
         bool expired() const { return elapsed() >= timeLimit; }
 
-        /** One NLP over the spacecraft of \a scope, within what is left of the time limit; its
-            multipliers start from \a warm if that is given and fits (an earlier solution of an NLP over
-            the same spacecraft), and end in \a duals if that is given (may be \a warm). If Ipopt fails
-            from \a warm and \a retry is set, once more from its own multiplier estimates. */
+        /** One NLP over the spacecraft of \a scope from \a from, within what is left of the time limit;
+            its multipliers start from \a warm if that is given, fits (an earlier solution of an NLP over
+            the same spacecraft) and warm starts are on, and end in \a duals if that is given (may be
+            \a warm). If Ipopt fails, once more from \a retryFrom (default \a from) with Ipopt's own
+            multiplier estimates, if that is another start or the first run was warm. */
         Candidate solve(const Trajectory &from, SmootherNlp::Scope scope, const SmootherProgress &progress,
                         const SmootherNlp::Duals *warm = nullptr, SmootherNlp::Duals *duals = nullptr,
-                        bool retry = true)
+                        const Trajectory *retryFrom = nullptr)
         {
-            if (warm == nullptr || warm->empty() || !retry)
-                return attempt(from, std::move(scope), progress, warm, duals);
+            if (!warmStarts || (warm != nullptr && warm->empty()))
+                warm = nullptr;
+            if (warm == nullptr && retryFrom == nullptr)
+                return attempt(from, std::move(scope), progress, nullptr, duals);
             Candidate first = attempt(from, scope, progress, warm, duals);
             if (first.converged || expired())
                 return first;
-            Candidate second =
-                attempt(from, std::move(scope), offset(progress, first.iterations), nullptr, duals);
+            Candidate second = attempt(retryFrom != nullptr ? *retryFrom : from, std::move(scope),
+                                       offset(progress, first.iterations), nullptr, duals);
             second.iterations += first.iterations;
             return second;
         }
@@ -251,7 +256,8 @@ namespace ompl_formation
                         constraints(),
                         lowerBound(),
                         upperBound(),
-                        getCostType()};
+                        getCostType(),
+                        warmStarts_};
         Ipopt::OptionsList &options = *session.app->Options();
         options.SetStringValue("sb", "yes");  // no banner
         options.SetIntegerValue("print_level", printLevel_);
@@ -369,22 +375,10 @@ namespace ompl_formation
                 scope.rows = std::move(merged);
                 // From round 2 on, warm from the last solution, which violates the rows just added; if
                 // Ipopt does not recover from that (local infeasibility, seen in the per-spacecraft
-                // NLPs), once more from the start, which meets every row. Round 1 starts there, and
-                // solve() itself retries a failure from warm multipliers.
-                if (!warmStarts_)
-                    state.duals = {};
-                Candidate solution =
-                    session.solve(current.trajectory, scope, offset(progress, current.iterations),
-                                  &state.duals, &state.duals, round == 1);
-                if (!solution.converged && round > 1 && !session.expired())
-                {
-                    const int failed = solution.iterations;
-                    solution =
-                        session.solve(from, std::move(scope), offset(progress, current.iterations + failed),
-                                      nullptr, &state.duals);
-                    solution.iterations += failed;
-                }
-                return solution;
+                // NLPs), once more from the start, which meets every row. Round 1 starts there.
+                return session.solve(current.trajectory, std::move(scope),
+                                     offset(progress, current.iterations), &state.duals, &state.duals,
+                                     round > 1 ? &from : nullptr);
             },
             [&](const Trajectory &solution)
             {
@@ -433,7 +427,7 @@ namespace ompl_formation
             {
                 LazyState &state = states[i];
                 if (!warmStarts_)
-                    state = {};
+                    state.kept.clear();  // cold: no rows carried over either
                 Candidate move =
                     std::isfinite(region)
                         ? lazyRounds(session, current.trajectory, {i}, region, nullptr, state)

@@ -152,7 +152,7 @@ namespace ompl_formation
         return involved;
     }
 
-    SmootherNlp::HessianBlock SmootherNlp::makeBlock(std::vector<std::size_t> vars)
+    SmootherNlp::HessianBlock SmootherNlp::makeBlock(std::vector<std::size_t> vars, EntrySlots &slots)
     {
         HessianBlock block;
         block.vars = std::move(vars);
@@ -163,7 +163,7 @@ namespace ompl_formation
                 const auto row = static_cast<Ipopt::Index>(std::max(block.vars[a], block.vars[b]));
                 const auto col = static_cast<Ipopt::Index>(std::min(block.vars[a], block.vars[b]));
                 const std::size_t key = static_cast<std::size_t>(row) * numVariables_ + col;
-                const auto [slot, added] = hessianSlots_.try_emplace(key, hessianEntries_.size());
+                const auto [slot, added] = slots.try_emplace(key, hessianEntries_.size());
                 if (added)
                     hessianEntries_.push_back({row, col});
                 block.slots[a * (a + 1) / 2 + b] = slot->second;
@@ -177,7 +177,7 @@ namespace ompl_formation
         // slot, since Ipopt hands duplicates on to MUMPS, which sorts and assembles them at every
         // factorization.
         hessianEntries_.clear();
-        hessianSlots_.clear();
+        EntrySlots slots;
         for (unsigned int k = 0; k < numSteps_; ++k)
         {
             const unsigned int span = k + 2 <= numSteps_ ? 3 : 2;
@@ -187,14 +187,13 @@ namespace ompl_formation
                 for (unsigned int m = 0; m < span; ++m)
                     for (unsigned int c = 0; c < 7; ++c)
                         (c < 3 ? r : q).push_back(var(k + m, s, c));
-                inputBlocks_.push_back(makeBlock(q));
+                inputBlocks_.push_back(makeBlock(q, slots));
                 if (cost_ == CostType::Quadratic)
-                    positionBlocks_.push_back(makeBlock(r));
+                    positionBlocks_.push_back(makeBlock(r, slots));
             }
         }
         for (std::size_t r = 0; r < rows_.size(); ++r)
-            pathBlocks_.push_back(makeBlock(rowVariables(r)));
-        hessianSlots_ = {};
+            pathBlocks_.push_back(makeBlock(rowVariables(r), slots));
     }
 
     template <typename Gradient>

@@ -188,7 +188,10 @@ namespace ompl_formation
         /** Builds the Hessian blocks: per (k, i) the quaternions and positions its inputs depend on,
             per (free k, constraint) the variables of the constraint's spacecraft at k. */
         void buildHessianStructure();
-        HessianBlock makeBlock(std::vector<std::size_t> vars);
+        /** Slot of each Hessian entry (row, col) made so far, at key row * numVariables_ + col. */
+        using EntrySlots = std::unordered_map<std::size_t, std::size_t>;
+        /** The block of \a vars; its entries already in \a slots share their slot. */
+        HessianBlock makeBlock(std::vector<std::size_t> vars, EntrySlots &slots);
         /** Adds \a weight times the local Hessian, by central differences of \a gradient (local
             variables -> local gradient), into \a values at \a block's slots. */
         template <typename Gradient>
@@ -223,8 +226,6 @@ namespace ompl_formation
         std::size_t unitRows_{0};
         std::vector<Entry> entries_;
         std::vector<Entry> hessianEntries_;
-        /** While the structure is built: slot of entry (row, col) at key row * numVariables_ + col. */
-        std::unordered_map<std::size_t, std::size_t> hessianSlots_;
         std::vector<HessianBlock> inputBlocks_, positionBlocks_, pathBlocks_;
         std::vector<double> work_;
         // Cache of the last point.

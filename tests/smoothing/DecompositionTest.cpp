@@ -99,12 +99,17 @@ TEST_CASE(
         // Automatic above the joint limit: sweeps whose per-spacecraft NLPs add rows lazily. Each NLP
         // ends at a KKT point of that spacecraft's NLP with every row, so the sweeps reach the cost of
         // the sweeps with every row (not necessarily the same point).
-        const SmoothingResult lazySweeps = smooth(setup, initial,
-                                                  [](IpoptSmoother &s)
-                                                  {
-                                                      s.setScreeningLimit(1);
-                                                      s.setJointLimit(1);
-                                                  });
+        const auto automaticSweeps = [&](bool warm)
+        {
+            return smooth(setup, initial,
+                          [warm](IpoptSmoother &s)
+                          {
+                              s.setScreeningLimit(1);
+                              s.setJointLimit(1);
+                              s.setWarmStarts(warm);
+                          });
+        };
+        const SmoothingResult lazySweeps = automaticSweeps(true);
         checkSound(lazySweeps);
         CHECK(lazySweeps.status.find("(lazy rows), converged") != std::string::npos);
         CHECK(lazySweeps.costAfter <= sweeps.costAfter * (1.0 + 1e-2));
@@ -113,13 +118,7 @@ TEST_CASE(
         // measured 244 against 167 and 115 against 73 iterations, same cost (smoother-benchmark
         // --methods sweep --trust-region 1 --lazy-rows [--cold]); misplaced multipliers would need as
         // many iterations as a cold start, or fail and be retried cold.
-        const SmoothingResult cold = smooth(setup, initial,
-                                            [](IpoptSmoother &s)
-                                            {
-                                                s.setScreeningLimit(1);
-                                                s.setJointLimit(1);
-                                                s.setWarmStarts(false);
-                                            });
+        const SmoothingResult cold = automaticSweeps(false);
         checkSound(cold);
         CHECK(lazySweeps.iterations < 0.85 * cold.iterations);
         CHECK(std::abs(lazySweeps.costAfter - cold.costAfter) <= 1e-3 * cold.costAfter);
