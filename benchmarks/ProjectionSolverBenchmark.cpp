@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <random>
+#include <sstream>
 
 using namespace ompl_formation;
 
@@ -17,9 +18,9 @@ namespace
     /** min 1/2 |y - p|^2 s.t. A y >= b, dense, for Ipopt. */
     class ProjectionNlp : public Ipopt::TNLP
     {
-    public:
+      public:
         ProjectionNlp(const Eigen::VectorXd &p, const Eigen::MatrixXd &a, const Eigen::VectorXd &b)
-          : p_(p), a_(a), b_(b), y_(p)
+            : p_(p), a_(a), b_(b), y_(p)
         {
         }
         bool get_nlp_info(Ipopt::Index &n, Ipopt::Index &m, Ipopt::Index &nnzJ, Ipopt::Index &nnzH,
@@ -32,8 +33,8 @@ namespace
             style = C_STYLE;
             return true;
         }
-        bool get_bounds_info(Ipopt::Index n, Ipopt::Number *xl, Ipopt::Number *xu, Ipopt::Index m, Ipopt::Number *gl,
-                             Ipopt::Number *gu) override
+        bool get_bounds_info(Ipopt::Index n, Ipopt::Number *xl, Ipopt::Number *xu, Ipopt::Index m,
+                             Ipopt::Number *gl, Ipopt::Number *gu) override
         {
             for (Ipopt::Index i = 0; i < n; ++i)
                 xl[i] = -1e19, xu[i] = 1e19;
@@ -41,8 +42,8 @@ namespace
                 gl[k] = b_[k], gu[k] = 1e19;
             return true;
         }
-        bool get_starting_point(Ipopt::Index n, bool, Ipopt::Number *x, bool, Ipopt::Number *, Ipopt::Number *,
-                                Ipopt::Index, bool, Ipopt::Number *) override
+        bool get_starting_point(Ipopt::Index n, bool, Ipopt::Number *x, bool, Ipopt::Number *,
+                                Ipopt::Number *, Ipopt::Index, bool, Ipopt::Number *) override
         {
             for (Ipopt::Index i = 0; i < n; ++i)
                 x[i] = 0.0;  // dx = 0 is feasible, as in the connector
@@ -63,8 +64,8 @@ namespace
             Eigen::Map<Eigen::VectorXd>(g, m) = a_ * Eigen::Map<const Eigen::VectorXd>(x, n);
             return true;
         }
-        bool eval_jac_g(Ipopt::Index n, const Ipopt::Number *, bool, Ipopt::Index m, Ipopt::Index, Ipopt::Index *rows,
-                        Ipopt::Index *cols, Ipopt::Number *values) override
+        bool eval_jac_g(Ipopt::Index n, const Ipopt::Number *, bool, Ipopt::Index m, Ipopt::Index,
+                        Ipopt::Index *rows, Ipopt::Index *cols, Ipopt::Number *values) override
         {
             Ipopt::Index e = 0;
             for (Ipopt::Index k = 0; k < m; ++k)
@@ -86,18 +87,16 @@ namespace
                     values[i] = sigma;
             return true;
         }
-        void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number *x, const Ipopt::Number *,
-                               const Ipopt::Number *, Ipopt::Index, const Ipopt::Number *, const Ipopt::Number *,
-                               Ipopt::Number, const Ipopt::IpoptData *, Ipopt::IpoptCalculatedQuantities *) override
+        void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number *x,
+                               const Ipopt::Number *, const Ipopt::Number *, Ipopt::Index,
+                               const Ipopt::Number *, const Ipopt::Number *, Ipopt::Number,
+                               const Ipopt::IpoptData *, Ipopt::IpoptCalculatedQuantities *) override
         {
             y_ = Eigen::Map<const Eigen::VectorXd>(x, n);
         }
-        const Eigen::VectorXd &solution() const
-        {
-            return y_;
-        }
+        const Eigen::VectorXd &solution() const { return y_; }
 
-    private:
+      private:
         Eigen::VectorXd p_;
         Eigen::MatrixXd a_;
         Eigen::VectorXd b_, y_;
@@ -108,9 +107,11 @@ int main()
 {
     std::mt19937 rng(2005);
     std::normal_distribution<double> normal;
-    std::printf("| variables n | half-spaces m | PolytopeProjection (ms) | Ipopt (ms) | max difference of y |\n"
-                "| --- | --- | --- | --- | --- |\n");
-    for (const auto &[n, m] : std::vector<std::pair<int, int>>{{6, 2}, {24, 8}, {48, 16}, {96, 32}, {384, 128}})
+    std::printf(
+        "| variables n | half-spaces m | PolytopeProjection (ms) | Ipopt (ms) | max difference of y |\n"
+        "| --- | --- | --- | --- | --- |\n");
+    for (const auto &[n, m] :
+         std::vector<std::pair<int, int>>{{6, 2}, {24, 8}, {48, 16}, {96, 32}, {384, 128}})
     {
         const int trials = 20;
         double ours = 0.0, ipopt = 0.0, difference = 0.0;
@@ -137,7 +138,8 @@ int main()
             Eigen::VectorXd y;
             auto start = std::chrono::steady_clock::now();
             projection.project(p, hs, y);
-            ours += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            ours +=
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
             Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
             app->Options()->SetIntegerValue("print_level", 0);
@@ -145,11 +147,13 @@ int main()
             app->Options()->SetNumericValue("tol", 1e-10);
             app->Options()->SetStringValue("hessian_constant", "yes");
             app->Options()->SetStringValue("jac_c_constant", "yes");
-            app->Initialize();
+            std::istringstream noOptionFile;  // never read ./ipopt.opt
+            app->Initialize(noOptionFile);
             Ipopt::SmartPtr<ProjectionNlp> nlp = new ProjectionNlp(p, a, b);
             start = std::chrono::steady_clock::now();
             app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
-            ipopt += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            ipopt +=
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             difference = std::max(difference, (nlp->solution() - y).lpNorm<Eigen::Infinity>());
         }
         std::printf("| %d | %d | %.4f | %.3f | %.1e |\n", n, m, ours / trials, ipopt / trials, difference);

@@ -5,11 +5,13 @@
 // per run. With --nodes, instead the seed's section 2.4 comparison: for each K, Ipopt from no initial guess
 // (straight lines at the parabolic/constant profile: the analog of DIDO) against smoothing the plan,
 // quadratic cost. Method "multistart": the best of 5 Ipopt runs from perturbed warm starts (seed --seed), the
-// reference of the 2% goal. --cold: IpoptSmoother::setWarmStarts(false). Usage: smoother-benchmark
+// reference of the 2% goal. --cold: IpoptSmoother::setWarmStarts(false);
+// --unretained-heap: IpoptSmoother::setRetainHeap(false). Usage: smoother-benchmark
 // [--plan-time S] [--seed N] [--cost l1|quadratic|both]
 //                           [--hessian exact|lbfgs|both] [--methods
 //                           ipopt,joint,sweep,slp,simplifier,multistart]
 //                           [--trust-region L|inf [--lazy-rows]] [--attitude-trust-region Q] [--cold]
+//                           [--unretained-heap]
 //                           [--nodes 8,15,20,30,40,50 [--runs N]] [--ipopt-int|--ipopt-num|--ipopt-str
 //                           NAME=VALUE]... SCENARIO.yaml...
 #include "ompl_formation/planners/ConnectorRRT.h"
@@ -51,6 +53,7 @@ namespace
         double trustRegion{-1.0}, attitudeTrustRegion{-1.0};
         bool lazyRows{false};
         bool cold{false};
+        bool unretainedHeap{false};
         std::vector<std::pair<std::string, std::string>> ipoptStrings;
         std::vector<std::string> scenarios;
     };
@@ -75,6 +78,8 @@ namespace
                 o.lazyRows = true;
             else if (arg == "--cold")
                 o.cold = true;
+            else if (arg == "--unretained-heap")
+                o.unretainedHeap = true;
             else if (arg == "--attitude-trust-region")
                 o.attitudeTrustRegion = std::stod(next());
             else if (arg == "--runs")
@@ -194,9 +199,10 @@ namespace
 
     /** Best of \a runs Ipopt smoothings from warm starts perturbed by N(0, sigma^2) per position
         coordinate and per quaternion component (sigma = 0.05 length units / 0.02), seeded by \a seed;
-        only runs whose own result passes the check (no fallback) count. */
+        only runs whose own result passes the check (no fallback) count; \a retainHeap as in
+        IpoptSmoother::setRetainHeap(). */
     SmoothingResult multiStart(const FormationSetup &setup, const Trajectory &initial, CostType cost,
-                               int runs, unsigned long seed)
+                               int runs, unsigned long seed, bool retainHeap)
     {
         ompl::RNG rng(seed);
         SmoothingResult best;
@@ -217,6 +223,7 @@ namespace
             start.rebuild();
             IpoptSmoother smoother(setup);
             smoother.setCostType(cost);
+            smoother.setRetainHeap(retainHeap);
             SmoothingResult r = smoother.smooth(start);
             seconds += r.smoothingTimeS;
             if (r.feasible && r.fallback.empty())
@@ -286,6 +293,7 @@ namespace
                         IpoptSmoother smoother(setup);
                         smoother.setCostType(CostType::Quadratic);
                         smoother.setTimeLimit(60.0);
+                        smoother.setRetainHeap(!o.unretainedHeap);
                         const SmoothingResult r =
                             smoother.smooth(tp.compute(fromPlan ? plans[run] : straight));
                         // Success: the optimizer's own trajectory passes the 10x check (no fallback).
@@ -359,7 +367,7 @@ int main(int argc, char **argv)
                         if (method == "simplifier")
                             r = simplify(setup, path, tp, cost);
                         else if (method == "multistart")
-                            r = multiStart(setup, initial, cost, 5, o.seed);
+                            r = multiStart(setup, initial, cost, 5, o.seed, !o.unretainedHeap);
                         else if (method == "slp")
                         {
                             SlpSmoother smoother(setup);
@@ -377,6 +385,7 @@ int main(int argc, char **argv)
                                 smoother.setAttitudeTrustRegion(o.attitudeTrustRegion);
                             smoother.setBoxedRounds(!o.lazyRows);
                             smoother.setWarmStarts(!o.cold);
+                            smoother.setRetainHeap(!o.unretainedHeap);
                             if (method == "sweep")
                                 smoother.setDecomposition(IpoptSmoother::Decomposition::PerSpacecraft);
                             else if (method == "joint")

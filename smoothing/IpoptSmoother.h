@@ -166,6 +166,17 @@ namespace ompl_formation
         /** \brief See setMumpsMemPercent(). */
         int getMumpsMemPercent() const { return mumpsMemPercent_; }
 
+        /** \brief Whether smooth() makes glibc keep freed memory in the process heap (mallopt
+            M_MMAP_THRESHOLD and M_TRIM_THRESHOLD 1 GiB, process-wide and from then on); default true. MUMPS
+            allocates its workspace anew at every factorization; with glibc's defaults a block over 32 MiB
+            is mapped at malloc and unmapped at free, so each factorization faults its whole workspace in
+            again (crossing_16, joint NLP with every row: 2.6 million page faults, 17 s of 81 s in the
+            kernel; kept: 34 thousand, 55 s, peak memory 123 -> 151 MB). false leaves the allocator as it
+            is. No effect without glibc. */
+        void setRetainHeap(bool retain) { retainHeap_ = retain; }
+        /** \brief See setRetainHeap(). */
+        bool getRetainHeap() const { return retainHeap_; }
+
         /** \brief Any other Ipopt string option, applied after the ones above (e.g. "derivative_test"
             "first-order", "output_file" "ipopt.out"); default none. An option Ipopt rejects makes
             smooth() fall back to the initial trajectory (SmoothingResult::fallback says so). */
@@ -218,6 +229,7 @@ namespace ompl_formation
         bool exactHessian_{true};
         int mumpsPivotOrder_{0};
         int mumpsMemPercent_{20};
+        bool retainHeap_{true};
         std::vector<std::pair<std::string, std::string>> stringOptions_;
         std::vector<std::pair<std::string, int>> integerOptions_;
         std::vector<std::pair<std::string, double>> numericOptions_;

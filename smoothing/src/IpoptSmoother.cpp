@@ -3,6 +3,9 @@
 #include "SmootherNlp.h"
 
 #include <IpIpoptApplication.hpp>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -11,6 +14,7 @@
 #include <iterator>
 #include <limits>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -55,6 +59,17 @@ namespace ompl_formation
                 default:
                     return "Ipopt_Error_" + std::to_string(static_cast<int>(status));
             }
+        }
+
+        /** See IpoptSmoother::setRetainHeap(): glibc keeps blocks up to 1 GiB in the heap and freed
+            memory at its top, instead of mapping each large block anew. */
+        void retainFreedHeap()
+        {
+#ifdef __GLIBC__
+            constexpr int limit = 1 << 30;
+            mallopt(M_MMAP_THRESHOLD, limit);
+            mallopt(M_TRIM_THRESHOLD, limit);
+#endif
         }
 
         /** \a progress with \a base added to its iteration count (none if \a progress is empty). */
@@ -250,6 +265,8 @@ namespace ompl_formation
 
     Smoother::Candidate IpoptSmoother::optimize(const Trajectory &initial)
     {
+        if (retainHeap_)
+            retainFreedHeap();
         Session session{IpoptApplicationFactory(),
                         std::chrono::steady_clock::now(),
                         timeLimit_,
@@ -279,7 +296,8 @@ namespace ompl_formation
             require(options.SetIntegerValue(name, value), name + " = " + std::to_string(value));
         for (const auto &[name, value] : numericOptions_)
             require(options.SetNumericValue(name, value), name + " = " + std::to_string(value));
-        if (session.app->Initialize() != Ipopt::Solve_Succeeded)
+        std::istringstream noOptionFile;  // never read ./ipopt.opt: results must not depend on the cwd
+        if (session.app->Initialize(noOptionFile) != Ipopt::Solve_Succeeded)
             throw std::runtime_error("IpoptSmoother: Ipopt failed to initialize");
 
         const unsigned int numSpacecraft = initial.numSpacecraft();

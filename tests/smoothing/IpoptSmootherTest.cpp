@@ -9,6 +9,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 using namespace ompl_formation;
 
@@ -138,6 +140,27 @@ TEST_CASE("Progress callback and options", "[smoothing]")
     CHECK_THROWS_AS(
         smoother.smooth(Trajectory(10, 1.0, {Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()})),
         std::invalid_argument);
+}
+
+TEST_CASE("An ipopt.opt in the working directory is not read", "[smoothing]")
+{
+    // Ipopt's Initialize() reads ./ipopt.opt by default: a stray file would change every result.
+    FormationSetup setup(smoothing_test::scenario("simple_maneuver"));
+    const ompl::geometric::PathGeometric path = smoothing_test::path(setup);
+    const SmoothingResult reference = smooth(setup, path, CostType::L1);
+    REQUIRE(reference.iterations > 1);
+
+    const std::filesystem::path before = std::filesystem::current_path();
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ompl_formation_ipopt_opt";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "ipopt.opt") << "max_iter 1\n";
+    std::filesystem::current_path(dir);
+    const SmoothingResult r = smooth(setup, path, CostType::L1);
+    std::filesystem::current_path(before);
+    std::filesystem::remove_all(dir);
+    CHECK(r.status == reference.status);
+    CHECK(r.iterations == reference.iterations);
+    CHECK(r.costAfter == reference.costAfter);
 }
 
 namespace
