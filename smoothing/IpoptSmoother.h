@@ -54,6 +54,16 @@ namespace ompl_formation
         /** \brief See setTolerance(). */
         double getTolerance() const { return tolerance_; }
 
+        /** \brief Ipopt acceptable_iter: Ipopt also stops (Solved_To_Acceptable_Level, a converged result)
+            after this many consecutive iterates within its acceptable tolerances (acceptable_tol 1e-6 and
+            the others at Ipopt's defaults); default 5 (Ipopt's 15). On star_rotation_16 (lazy rows) Ipopt
+            reaches the optimum at iteration 12 and then stalls at the smallest barrier parameter, the dual
+            infeasibility wandering between 1e-8 and 1e-3 (round-off of the ill-conditioned KKT system of the
+            L1 split): 47 -> 17 iterations, 5.7 -> 2.0 s, the same cost 19.782. */
+        void setAcceptableIterations(int iterations);
+        /** \brief See setAcceptableIterations(). */
+        int getAcceptableIterations() const { return acceptableIterations_; }
+
         /** \brief Joint, per-spacecraft or automatic; default Automatic, which takes, by the measurements
             of docs/smoothing.md (Results): up to getScreeningLimit() spacecraft (8) the joint NLP with every
             row (the fastest there); up to getJointLimit() (16) the joint NLP in rounds of lazily added
@@ -223,6 +233,7 @@ namespace ompl_formation
         bool warmStarts_{true};
         double sweepTolerance_{1e-4};
         double tolerance_{1e-8};
+        int acceptableIterations_{5};
         double timeLimit_{120.0};
         int printLevel_{0};
         int history_{20};

@@ -102,6 +102,12 @@ namespace ompl_formation
         tolerance_ = tolerance;
     }
 
+    void IpoptSmoother::setAcceptableIterations(int iterations)
+    {
+        requirePositive(iterations, "the number of acceptable iterations");
+        acceptableIterations_ = iterations;
+    }
+
     void IpoptSmoother::setTimeLimit(double seconds)
     {
         requirePositive(seconds, "the time limit");
@@ -282,6 +288,7 @@ namespace ompl_formation
         options.SetIntegerValue("limited_memory_max_history", history_);
         options.SetIntegerValue("max_iter", maxIterations_);
         options.SetNumericValue("tol", tolerance_);
+        options.SetIntegerValue("acceptable_iter", acceptableIterations_);
         options.SetStringValue("mu_strategy", "adaptive");
         options.SetIntegerValue("mumps_pivot_order", mumpsPivotOrder_);
         options.SetIntegerValue("mumps_mem_percent", mumpsMemPercent_);
