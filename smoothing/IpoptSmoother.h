@@ -58,8 +58,8 @@ namespace ompl_formation
             of docs/smoothing.md (Results): up to getScreeningLimit() spacecraft (8) the joint NLP with every
             row (the fastest there); up to getJointLimit() (16) the joint NLP in rounds of lazily added
             rows screened with a trust region of getLazyTrustRegion() (against the joint NLP with every
-            row: the same cost and 1.9x faster on star_rotation_16 and diagonal_to_star_16, 1.8x slower
-            and 0.7% costlier on crossing_16); above, the seed's per-spacecraft sweeps, each
+            row: the same cost and 1.25-1.8x faster on star_rotation_16 and diagonal_to_star_16, 1.3x
+            slower and 0.7% costlier on crossing_16); above, the seed's per-spacecraft sweeps, each
             spacecraft's NLP in rounds of lazily added rows screened the same way (from 32 on the joint NLP
             does not finish its first iterations in the time limit: its factorization grows like N^3).
             Joint uses getTrustRegion() and getBoxedRounds() as set, PerSpacecraft getTrustRegion(). */
@@ -179,7 +179,8 @@ namespace ompl_formation
 
         /** \brief Any other Ipopt string option, applied after the ones above (e.g. "derivative_test"
             "first-order", "output_file" "ipopt.out"); default none. An option Ipopt rejects makes
-            smooth() fall back to the initial trajectory (SmoothingResult::fallback says so). */
+            smooth() fall back to the initial trajectory (SmoothingResult::fallback says so). Options come
+            only from these setters: an ipopt.opt in the working directory is not read. */
         void setStringOption(const std::string &name, const std::string &value);
         /** \brief Any other Ipopt integer option (e.g. "file_print_level" 5); see setStringOption(). */
         void setIntegerOption(const std::string &name, int value);
