@@ -8,6 +8,7 @@ margin, and writes plain YAML in the schema of docs/scenarios.md:
   crossing_8, crossing_16           section 3.4.7, Figs. 3.14-3.15 (cube corners swap through the centre)
   crossing_32, crossing_64          not in the seed: antipodal swaps on a sphere, for scaling runs
   star_rotation_8, star_rotation_16 section 3.4.8 (90 deg rotation of a star-like formation)
+  star_rotation_32, _64             not in the seed: the same rotation with more rings, for scaling runs
   diagonal_to_star_8, _16           section 3.4.9 (randomly perturbed diagonal -> star), RANDOM_SEED
 
 Python 3 standard library only; the output is deterministic (random.Random(RANDOM_SEED), which uses
@@ -351,11 +352,16 @@ def star_layout(n):
 
     8:  rings of 3 (radius 5) and 4 (radius 10, turned 45 deg)
     16: three rings of 5 (radii 5, 10, 15; the middle one turned 36 deg), i.e. a five-pointed star
+    32, 64 (not in the seed, for scaling runs): rings of 6, 10, 15 (radii 5, 10, 15) and of 7, 14,
+        21, 21 (radii 5, 10, 15, 20); every other ring turned half a member spacing
     Returns (positions, rings) with rings = lists of spacecraft indices (0-based)."""
     if n == 8:
         spec = [(3, 5.0, 90.0), (4, 10.0, 45.0)]
-    else:
+    elif n == 16:
         spec = [(5, 5.0, 90.0), (5, 10.0, 126.0), (5, 15.0, 90.0)]
+    else:
+        counts = {32: (6, 10, 15), 64: (7, 14, 21, 21)}[n]
+        spec = [(m, 5.0 * (r + 1), 90.0 + (180.0 / m if r % 2 else 0.0)) for r, m in enumerate(counts)]
     pos, rings = [[0.0, 0.0, 0.0]], []
     for count, radius, first_deg in spec:
         ring = []
@@ -402,6 +408,7 @@ def star_rotation(n, outdir):
     centre_vec = Y_AXIS if n == 8 else Z_AXIS
     centre_name = "y_axis" if n == 8 else "z_axis"
     att = star_attitudes(pos, rings, centre_vec)
+    outer = 5.0 * len(rings)
     rot = qaxis(Z_AXIS, 90.0)
     vehicles = []
     for i in range(n):
@@ -411,13 +418,21 @@ def star_rotation(n, outdir):
         vehicles.append({"name": "sc%d" % (i + 1), "instruments": ins, "start": (pos[i], att[i]),
                          "goal": (qrot(rot, pos[i]), qmul(rot, att[i]))})
     cons = star_constraints(n, rings, centre_name)
-    ws = ([-15.0, -15.0, -10.0], [15.0, 15.0, 10.0]) if n == 8 else ([-20.0, -20.0, -10.0], [20.0, 20.0, 10.0])
+    ws = ([-(outer + 5.0), -(outer + 5.0), -10.0], [outer + 5.0, outer + 5.0, 10.0])
     for which in ("start", "goal"):
         check_configuration(vehicles, cons, which, ws)
-    layout = ("centre sc1, ring sc2-sc4 (radius 5) and ring sc5-sc8 (radius 10, turned 45 deg)" if n == 8
-              else "centre sc1 and rings sc2-sc6, sc7-sc11, sc12-sc16 of five (radii 5, 10, 15, the middle "
-                   "one turned 36 deg: a five-pointed star)")
-    comment = ("Seed section 3.4.8 (Table 3.2): rotation of a star configuration by 90 deg.\n"
+    if n == 8:
+        layout = "centre sc1, ring sc2-sc4 (radius 5) and ring sc5-sc8 (radius 10, turned 45 deg)"
+    elif n == 16:
+        layout = ("centre sc1 and rings sc2-sc6, sc7-sc11, sc12-sc16 of five (radii 5, 10, 15, the middle "
+                  "one turned 36 deg: a five-pointed star)")
+    else:
+        layout = ("centre sc1 and rings of %s members (radii 5 to %s in steps of 5, every other ring "
+                  "turned half a member spacing)" % (", ".join(str(len(r)) for r in rings), num(outer)))
+    origin = ("Seed section 3.4.8 (Table 3.2): rotation of a star configuration by 90 deg." if n <= 16 else
+              "Not in the seed: the star rotation of section 3.4.8 (Table 3.2) with %d spacecraft, for "
+              "scaling runs." % n)
+    comment = (origin + "\n"
                "Layout (invented; the seed only says 'a spacecraft in the center and the remainder in "
                "concentric rings'): %s, all in the X-Y plane.\n"
                "Body X of every ring member within 40 deg of the next member counter-clockwise in its "
@@ -431,10 +446,12 @@ def star_rotation(n, outdir):
     desc = ("%d spacecraft in a star-like formation (a centre spacecraft and %s concentric rings) rotate "
             "90 deg about the formation normal while each ring member points body X at the next member "
             "counter-clockwise and body %s at the centre, both within 40 deg (seed 3.4.8, Table 3.2)."
-            % (n, "two" if n == 8 else "three", centre_name[0].upper()))
+            % (n, {2: "two", 3: "three", 4: "four"}[len(rings)], centre_name[0].upper()))
+    if n > 16:
+        desc = desc.replace("(seed 3.4.8, Table 3.2)", "(scaling version of seed 3.4.8)")
     sc = {"name": "star_rotation_%d" % n, "comment": comment, "description": desc,
-          "seed_reference": "section 3.4.8, Table 3.2", "workspace": ws, "vehicles": vehicles,
-          "constraints": cons, "time_limit": 30 if n == 8 else 60}
+          "seed_reference": "section 3.4.8, Table 3.2" if n <= 16 else "none (scaling version of 3.4.8)",
+          "workspace": ws, "vehicles": vehicles, "constraints": cons, "time_limit": 30 if n == 8 else 60}
     return write_scenario(outdir, sc)
 
 
@@ -497,7 +514,7 @@ def main():
     outdir = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
     rnd = random.Random(RANDOM_SEED)
     written = [crossing(n, outdir) for n in (8, 16, 32, 64)]
-    written += [star_rotation(n, outdir) for n in (8, 16)]
+    written += [star_rotation(n, outdir) for n in (8, 16, 32, 64)]
     written += [diagonal_to_star(n, outdir, rnd) for n in (8, 16)]
     for p in written:
         print("wrote", p)

@@ -80,7 +80,7 @@ TEST_CASE("the potential connector solves every scenario over 10 seeds, paths ce
     // Reseeding between runs is intended here; OMPL's warning about it would only be noise.
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     const auto names = allScenarios();
-    REQUIRE(names.size() >= 23);  // 21 formation files and the two 2D examples of 3.3
+    REQUIRE(names.size() >= 25);  // 23 formation files and the two 2D examples of 3.3
     for (const auto &name : names)
         for (unsigned long seed = 1; seed <= 10; ++seed)
         {

@@ -151,14 +151,29 @@ TEST_CASE("An ipopt.opt in the working directory is not read", "[smoothing]")
     const SmoothingResult reference = smooth(setup, path, CostType::L1);
     REQUIRE(reference.iterations > 1);
 
-    const std::filesystem::path before = std::filesystem::current_path();
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ompl_formation_ipopt_opt";
-    std::filesystem::create_directories(dir);
-    std::ofstream(dir / "ipopt.opt") << "max_iter 1\n";
-    std::filesystem::current_path(dir);
-    const SmoothingResult r = smooth(setup, path, CostType::L1);
-    std::filesystem::current_path(before);
-    std::filesystem::remove_all(dir);
+    /** Runs in a scratch directory holding \a options as ipopt.opt; removes it and restores the working
+        directory also when smoothing throws. */
+    struct ScratchDirectory
+    {
+        std::filesystem::path before = std::filesystem::current_path();
+        std::filesystem::path dir = std::filesystem::temp_directory_path() / "ompl_formation_ipopt_opt";
+        explicit ScratchDirectory(const std::string &options)
+        {
+            std::filesystem::create_directories(dir);
+            std::ofstream(dir / "ipopt.opt") << options;
+            std::filesystem::current_path(dir);
+        }
+        ~ScratchDirectory()
+        {
+            std::filesystem::current_path(before);
+            std::filesystem::remove_all(dir);
+        }
+    };
+    SmoothingResult r;
+    {
+        const ScratchDirectory scratch("max_iter 1\n");
+        r = smooth(setup, path, CostType::L1);
+    }
     CHECK(r.status == reference.status);
     CHECK(r.iterations == reference.iterations);
     CHECK(r.costAfter == reference.costAfter);

@@ -154,7 +154,7 @@ TEST_CASE("every shipped scenario loads and its start and goal are valid", "[sce
         CHECK(setup.getSpaceInformation()->isValid(goal.get()));
         ++count;
     }
-    CHECK(count >= 21);
+    CHECK(count >= 23);
     CHECK(planes == 2);
 }
 
