@@ -30,6 +30,9 @@ namespace ompl_formation
         };
         using LpPtr = std::unique_ptr<glp_prob, LpDeleter>;
 
+        /** LP coefficients below this magnitude are left out (the LP's entries are 1e-4..10). */
+        constexpr double droppedCoefficient = 1e-12;
+
         /** Which constraints depend on any of the active spacecraft. */
         std::vector<const FormationConstraint *> relevantConstraints(
             const std::vector<FormationConstraintPtr> &all, const std::vector<int> &activeIndex)
@@ -310,6 +313,12 @@ namespace ompl_formation
             }
             void add(int row, std::size_t col, double value)
             {
+                // Round-off of the quaternion algebra (torque Jacobian entries of 1e-18 where the exact
+                // value is 0) would make GLPK's geometric-mean scaling shrink rows and columns so far
+                // that its feasibility tolerance accepts violations of half the trust region: the
+                // "optimum" then cost more than the step dx = 0 (star_rotation_8).
+                if (std::abs(value) < droppedCoefficient)
+                    return;
                 ia_.push_back(row);
                 ja_.push_back(static_cast<int>(col + 1));
                 ar_.push_back(value);

@@ -1,6 +1,7 @@
 // The seed's SLP smoother (section 2.2.2, Smoother-Step with GLPK) on the seed's small examples.
 #include "SmoothingTestSupport.h"
 
+#include "ompl_formation/smoothing/IpoptSmoother.h"
 #include "ompl_formation/smoothing/SlpSmoother.h"
 #include "ompl_formation/smoothing/TimeParameterization.h"
 
@@ -86,4 +87,24 @@ TEST_CASE("SLP: per spacecraft (seed) and joint LPs on the coupled maneuver", "[
     SlpSmoother slp(setup);
     CHECK_THROWS_AS(slp.setTrustRegion(0.0), std::invalid_argument);
     CHECK_THROWS_AS(slp.setMaxIterations(0), std::invalid_argument);
+}
+
+TEST_CASE("SLP: star_rotation_8 reaches Ipopt's cost (no step costs more than staying put)", "[smoothing]")
+{
+    // The rotating ring members' torque Jacobians hold round-off entries of 1e-18. Loaded into GLPK
+    // they spoiled its scaling, and its "optimal" steps violated rows by half the trust region and
+    // cost more than dx = 0, so SLP stopped after two sweeps at 8.80 against Ipopt's 8.41.
+    REQUIRE(seeded);
+    FormationSetup setup(smoothing_test::scenario("star_rotation_8"));
+    const auto path = smoothing_test::planned(setup, 10.0);
+    REQUIRE(path.getStateCount() >= 2);
+    const Trajectory initial = discretize(setup, path, TimeParameterization::Profile::ConstantSpeed);
+    SlpSmoother slp(setup);
+    const SmoothingResult r = slp.smooth(initial);
+    IpoptSmoother ipopt(setup);
+    const SmoothingResult reference = ipopt.smooth(initial);
+    CHECK(r.feasible);
+    CHECK(reference.feasible);
+    CHECK(r.costAfter < 0.97 * r.costBefore);
+    CHECK(r.costAfter <= 1.01 * reference.costAfter);
 }
