@@ -429,7 +429,8 @@ def star_rotation(n, outdir):
     else:
         layout = ("centre sc1 and rings of %s members (radii 5 to %s in steps of 5, every other ring "
                   "turned half a member spacing)" % (", ".join(str(len(r)) for r in rings), num(outer)))
-    origin = ("Seed section 3.4.8 (Table 3.2): rotation of a star configuration by 90 deg." if n <= 16 else
+    in_seed = n <= 16
+    origin = ("Seed section 3.4.8 (Table 3.2): rotation of a star configuration by 90 deg." if in_seed else
               "Not in the seed: the star rotation of section 3.4.8 (Table 3.2) with %d spacecraft, for "
               "scaling runs." % n)
     comment = (origin + "\n"
@@ -445,12 +446,11 @@ def star_rotation(n, outdir):
                "collides." % (layout, centre_name[0].upper(), centre_name[0].upper()))
     desc = ("%d spacecraft in a star-like formation (a centre spacecraft and %s concentric rings) rotate "
             "90 deg about the formation normal while each ring member points body X at the next member "
-            "counter-clockwise and body %s at the centre, both within 40 deg (seed 3.4.8, Table 3.2)."
-            % (n, {2: "two", 3: "three", 4: "four"}[len(rings)], centre_name[0].upper()))
-    if n > 16:
-        desc = desc.replace("(seed 3.4.8, Table 3.2)", "(scaling version of seed 3.4.8)")
+            "counter-clockwise and body %s at the centre, both within 40 deg (%s)."
+            % (n, {2: "two", 3: "three", 4: "four"}[len(rings)], centre_name[0].upper(),
+               "seed 3.4.8, Table 3.2" if in_seed else "scaling version of seed 3.4.8"))
     sc = {"name": "star_rotation_%d" % n, "comment": comment, "description": desc,
-          "seed_reference": "section 3.4.8, Table 3.2" if n <= 16 else "none (scaling version of 3.4.8)",
+          "seed_reference": "section 3.4.8, Table 3.2" if in_seed else "none (scaling version of 3.4.8)",
           "workspace": ws, "vehicles": vehicles, "constraints": cons, "time_limit": 30 if n == 8 else 60}
     return write_scenario(outdir, sc)
 

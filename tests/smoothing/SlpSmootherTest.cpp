@@ -29,6 +29,15 @@ namespace
         tp.setProfile(profile);
         return tp.compute(path);
     }
+
+    /** ConnectorRRT's plan of \a setup (10 s), at the constant-speed profile. */
+    Trajectory plannedStart(FormationSetup &setup)
+    {
+        REQUIRE(seeded);
+        const auto path = smoothing_test::planned(setup, 10.0);
+        REQUIRE(path.getStateCount() >= 2);
+        return discretize(setup, path, TimeParameterization::Profile::ConstantSpeed);
+    }
 }  // namespace
 
 TEST_CASE("SLP: Example A, L1 cost reaches the L1 lower bound", "[smoothing]")
@@ -69,11 +78,8 @@ TEST_CASE("SLP: simple maneuver stays out of the sun cone and gets cheaper, both
 
 TEST_CASE("SLP: per spacecraft (seed) and joint LPs on the coupled maneuver", "[smoothing]")
 {
-    REQUIRE(seeded);
     FormationSetup setup(smoothing_test::scenario("coupled_maneuver"));
-    const auto path = smoothing_test::planned(setup, 10.0);
-    REQUIRE(path.getStateCount() >= 2);
-    const Trajectory initial = discretize(setup, path, TimeParameterization::Profile::ConstantSpeed);
+    const Trajectory initial = plannedStart(setup);
     for (const auto d : {SlpSmoother::Decomposition::PerSpacecraft, SlpSmoother::Decomposition::Joint})
     {
         SlpSmoother slp(setup);
@@ -94,11 +100,8 @@ TEST_CASE("SLP: star_rotation_8 reaches Ipopt's cost (no step costs more than st
     // The rotating ring members' torque Jacobians hold round-off entries of 1e-18. Loaded into GLPK
     // they spoiled its scaling, and its "optimal" steps violated rows by half the trust region and
     // cost more than dx = 0, so SLP stopped after two sweeps at 8.80 against Ipopt's 8.41.
-    REQUIRE(seeded);
     FormationSetup setup(smoothing_test::scenario("star_rotation_8"));
-    const auto path = smoothing_test::planned(setup, 10.0);
-    REQUIRE(path.getStateCount() >= 2);
-    const Trajectory initial = discretize(setup, path, TimeParameterization::Profile::ConstantSpeed);
+    const Trajectory initial = plannedStart(setup);
     SlpSmoother slp(setup);
     const SmoothingResult r = slp.smooth(initial);
     IpoptSmoother ipopt(setup);
