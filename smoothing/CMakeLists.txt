@@ -1,6 +1,10 @@
 # Trajectory smoother (issue 4, seed section 2.2.2); see docs/smoothing.md.
 target_sources(ompl_formation PRIVATE
   src/DiscreteDynamics.cpp
+  src/DynamicsModel.cpp
+  src/EulerDynamics.cpp
+  src/ZohDynamics.cpp
+  src/HeldInputDynamics.cpp
   src/IpoptSmoother.cpp
   src/SlpSmoother.cpp
   src/Smoother.cpp

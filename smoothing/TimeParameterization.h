@@ -83,13 +83,24 @@ namespace ompl_formation
         /** \brief See setInertia(). */
         const std::vector<Eigen::Matrix3d> &getInertia() const { return inertia_; }
 
+        /** \brief Dynamics model of the trajectories compute() returns; default ZohDynamics (configure()
+            takes the scenario's). \throws std::invalid_argument on a null model. */
+        void setDynamics(DynamicsModelPtr model);
+        /** \brief See setDynamics(). */
+        const DynamicsModelPtr &getDynamics() const { return model_; }
+
         /** \brief K for \a path (at least 2). */
         unsigned int numSteps(const ompl::geometric::PathGeometric &path) const;
 
         /** \brief Path fraction f(k) of point \a k of \a steps K for the current profile. */
         double fraction(unsigned int k, unsigned int steps) const;
 
-        /** \brief The trajectory along \a path (at least one state, of this space).
+        /** \brief The trajectory along \a path (at least one state, of this space): point k is the
+            path's configuration at fraction(k). With EulerDynamics that is the trajectory; with
+            ZohDynamics its inputs (the Euler inputs of those points, Eqs. 2.22-2.25) are propagated
+            from the start (Eq. 2.18): positions then follow the quadratic spline whose control points
+            are those configurations, and attitudes drift from the path by the Euler map's error, so
+            it is a starting point for a smoother, not a certified plan.
             \throws std::invalid_argument on an empty path or a T shorter than 2 dt. */
         Trajectory compute(const ompl::geometric::PathGeometric &path) const;
 
@@ -101,6 +112,7 @@ namespace ompl_formation
         unsigned int minSteps_{10};
         Profile profile_{Profile::ParabolicSpeed};
         std::vector<Eigen::Matrix3d> inertia_;
+        DynamicsModelPtr model_{DynamicsModel::create(Scenario::Dynamics::Zoh)};
     };
 }  // namespace ompl_formation
 

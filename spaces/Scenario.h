@@ -84,6 +84,17 @@ namespace ompl_formation
             std::optional<double> step;
         };
 
+        /** \brief The model of the motion between the smoother's time steps (the `dynamics` key). */
+        enum class Dynamics
+        {
+            /** Exact propagation of Eqs. 2.6-2.8 with the inputs held over each step: the seed's
+                Eq. 2.18 itself (the default). */
+            Zoh,
+            /** The seed's explicit-Euler approximation of Eq. 2.18, Eqs. 2.19-2.25, kept to reproduce
+                the seed's numbers. */
+            Euler
+        };
+
         /** \brief Optional smoother settings of the file. */
         struct SmootherSettings
         {
@@ -113,6 +124,8 @@ namespace ompl_formation
         PlannerSettings planner;
         /** \brief Smoother settings. */
         SmootherSettings smoother;
+        /** \brief Dynamics model of the smoother's trajectories; default Dynamics::Zoh. */
+        Dynamics dynamics{Dynamics::Zoh};
 
         /** \brief Index of the spacecraft called \a name, or -1. */
         int findSpacecraft(const std::string &spacecraftName) const;

@@ -28,6 +28,14 @@ namespace ompl_formation
         for (const auto &s : scenario.spacecraft)
             inertia.push_back(s.inertia);
         setInertia(std::move(inertia));
+        setDynamics(DynamicsModel::create(scenario.dynamics));
+    }
+
+    void TimeParameterization::setDynamics(DynamicsModelPtr model)
+    {
+        if (!model)
+            throw std::invalid_argument("TimeParameterization: a dynamics model is needed");
+        model_ = std::move(model);
     }
 
     void TimeParameterization::setTimeStep(double dt)
@@ -122,7 +130,8 @@ namespace ompl_formation
             cumulative[w] = cumulative[w - 1] + space_->distance(path.getState(w - 1), path.getState(w));
         const double total = cumulative.back();
 
-        Trajectory trajectory(steps, timeStep_, inertia_);
+        const DynamicsModelPtr euler = DynamicsModel::create(Scenario::Dynamics::Euler);
+        Trajectory trajectory(steps, timeStep_, inertia_, euler);
         ompl::base::State *state = space_->allocState();
         std::size_t segment = 1;
         for (unsigned int k = 0; k <= steps; ++k)
@@ -147,6 +156,14 @@ namespace ompl_formation
         }
         space_->freeState(state);
         trajectory.rebuild();
-        return trajectory;
+        if (model_->type() == Scenario::Dynamics::Euler)
+            return trajectory;
+        // The same inputs, propagated by the model.
+        Trajectory propagated(steps, timeStep_, inertia_, model_);
+        for (unsigned int k = 0; k <= steps; ++k)
+            for (unsigned int i = 0; i < space_->getNumSpacecraft(); ++i)
+                propagated.at(k, i) = trajectory.at(k, i);
+        propagated.rebuild();
+        return propagated;
     }
 }  // namespace ompl_formation

@@ -1,6 +1,5 @@
 #include "ompl_formation/smoothing/Trajectory.h"
 
-#include "ompl_formation/smoothing/DiscreteDynamics.h"
 #include "ompl_formation/spaces/FormationStateSpace.h"
 
 #include <Eigen/Eigenvalues>
@@ -11,9 +10,12 @@
 
 namespace ompl_formation
 {
-    Trajectory::Trajectory(unsigned int numSteps, double timeStep, std::vector<Eigen::Matrix3d> inertia)
-        : numSteps_(numSteps), timeStep_(timeStep), inertia_(std::move(inertia))
+    Trajectory::Trajectory(unsigned int numSteps, double timeStep, std::vector<Eigen::Matrix3d> inertia,
+                           DynamicsModelPtr model)
+        : numSteps_(numSteps), timeStep_(timeStep), inertia_(std::move(inertia)), model_(std::move(model))
     {
+        if (!model_)
+            throw std::invalid_argument("Trajectory: a dynamics model is needed");
         if (numSteps_ < 1)
             throw std::invalid_argument("Trajectory: the number of steps must be at least 1");
         if (!(timeStep_ > 0.0) || !std::isfinite(timeStep_))
@@ -34,41 +36,21 @@ namespace ompl_formation
 
     void Trajectory::rebuild()
     {
-        const unsigned int n = numSpacecraft(), last = numSteps_;
-        for (unsigned int i = 0; i < n; ++i)
+        model_->rebuild(*this);
+    }
+
+    void Trajectory::normalizeAttitudes(unsigned int i)
+    {
+        for (unsigned int k = 0; k <= numSteps_; ++k)
         {
-            for (unsigned int k = 0; k <= last; ++k)
-            {
-                Eigen::Quaterniond &q = at(k, i).attitude;
-                const double norm = q.norm();
-                if (!(norm > 0.0) || !std::isfinite(norm))
-                    throw std::invalid_argument("Trajectory::rebuild: attitude of spacecraft " +
-                                                std::to_string(i) + " at step " + std::to_string(k) +
-                                                " is zero or not finite");
-                q.coeffs() /= norm;
-                if (k > 0 && q.coeffs().dot(at(k - 1, i).attitude.coeffs()) < 0.0)
-                    q.coeffs() = -q.coeffs();
-            }
-            // Eqs. 2.22 and 2.25 for k < K; rest at K.
-            for (unsigned int k = 0; k < last; ++k)
-            {
-                SpacecraftSample &s = at(k, i);
-                const SpacecraftSample &next = at(k + 1, i);
-                s.velocity = DiscreteDynamics::difference(s.position, next.position, timeStep_);
-                s.rate = DiscreteDynamics::bodyRate(s.attitude.coeffs(), next.attitude.coeffs(), timeStep_);
-            }
-            at(last, i).velocity.setZero();
-            at(last, i).rate.setZero();
-            // Eqs. 2.23 and 2.24 for k < K; no input at K.
-            for (unsigned int k = 0; k < last; ++k)
-            {
-                SpacecraftSample &s = at(k, i);
-                const SpacecraftSample &next = at(k + 1, i);
-                s.force = DiscreteDynamics::difference(s.velocity, next.velocity, timeStep_);
-                s.torque = DiscreteDynamics::torque(inertia_[i], s.rate, next.rate, timeStep_);
-            }
-            at(last, i).force.setZero();
-            at(last, i).torque.setZero();
+            Eigen::Quaterniond &q = at(k, i).attitude;
+            const double norm = q.norm();
+            if (!(norm > 0.0) || !std::isfinite(norm))
+                throw std::invalid_argument("Trajectory::rebuild: attitude of spacecraft " + std::to_string(i) +
+                                            " at step " + std::to_string(k) + " is zero or not finite");
+            q.coeffs() /= norm;
+            if (k > 0 && q.coeffs().dot(at(k - 1, i).attitude.coeffs()) < 0.0)
+                q.coeffs() = -q.coeffs();
         }
     }
 
@@ -89,8 +71,10 @@ namespace ompl_formation
         snap.resize(numSpacecraft());
         for (unsigned int i = 0; i < numSpacecraft(); ++i)
         {
-            const SpacecraftSample &a = at(k, i), &b = at(k + 1, i);
-            snap.set(i, a.position + s * (b.position - a.position), a.attitude.slerp(s, b.attitude));
+            Eigen::Vector3d r;
+            Eigen::Quaterniond q;
+            model_->between(inertia_[i], at(k, i), at(k + 1, i), timeStep_, s, r, q);
+            snap.set(i, r, q);
         }
         return snap;
     }

@@ -187,6 +187,16 @@ namespace ompl_formation
         void readSettings(Scenario &sc, const YamlReader &root)
         {
             sc.planner = readPlannerSettings(root);
+            if (root.has("dynamics"))
+            {
+                const std::string model = root.text("dynamics");
+                if (model == "zoh")
+                    sc.dynamics = Scenario::Dynamics::Zoh;
+                else if (model == "euler")
+                    sc.dynamics = Scenario::Dynamics::Euler;
+                else
+                    root.fail("dynamics", "expected zoh or euler, got '" + model + "'");
+            }
             if (root.has("smoother"))
             {
                 const YamlReader s = root.child("smoother");
@@ -203,7 +213,7 @@ namespace ompl_formation
             const YamlReader root(doc, origin, "");
             root.allowOnly({"kind", "name", "description", "seed_reference", "workspace", "collision_radius",
                             "safety_margin", "inertia", "inertial_vectors", "spacecraft", "constraints",
-                            "planner", "smoother"});
+                            "planner", "smoother", "dynamics"});
             if (root.has("kind") && root.text("kind") != "formation")
                 root.fail("kind", "expected 'formation' here (plane files are loaded with loadPlane)");
             Scenario sc;

@@ -139,7 +139,8 @@ TEST_CASE("Progress callback and options", "[smoothing]")
     CHECK_THROWS_AS(smoother.setPrintLevel(13), std::invalid_argument);
     CHECK_THROWS_AS(smoother.setAcceptableIterations(0), std::invalid_argument);
     CHECK_THROWS_AS(
-        smoother.smooth(Trajectory(10, 1.0, {Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()})),
+        smoother.smooth(Trajectory(10, 1.0, {Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()},
+                                    DynamicsModel::create(Scenario::Dynamics::Euler))),
         std::invalid_argument);
 }
 

@@ -91,8 +91,8 @@ TEST_CASE("Default number of steps: max(10, ceil(L / (v dt)))", "[smoothing]")
     CHECK_THROWS_AS(tp.setTimeStep(-1.0), std::invalid_argument);
     tp.setTotalTime(0.4);
     CHECK_THROWS_AS(tp.compute(path), std::invalid_argument);
-    CHECK_THROWS_AS(Trajectory(0, 1.0, {Eigen::Matrix3d::Identity()}), std::invalid_argument);
-    CHECK_THROWS_AS(Trajectory(5, 1.0, {-Eigen::Matrix3d::Identity()}), std::invalid_argument);
+    CHECK_THROWS_AS(Trajectory(0, 1.0, {Eigen::Matrix3d::Identity()}, DynamicsModel::create(Scenario::Dynamics::Euler)), std::invalid_argument);
+    CHECK_THROWS_AS(Trajectory(5, 1.0, {-Eigen::Matrix3d::Identity()}, DynamicsModel::create(Scenario::Dynamics::Euler)), std::invalid_argument);
 }
 
 TEST_CASE("Verifier: dynamics residuals, boundary errors and fine margins", "[smoothing]")

@@ -1,0 +1,43 @@
+#ifndef OMPL_FORMATION_SMOOTHING_ZOH_DYNAMICS_
+#define OMPL_FORMATION_SMOOTHING_ZOH_DYNAMICS_
+
+#include "ompl_formation/smoothing/DynamicsModel.h"
+#include "ompl_formation/smoothing/HeldInputDynamics.h"
+
+namespace ompl_formation
+{
+    /** \brief The `zoh` dynamics model (the default): seed Eq. 2.18 itself, the motion of Eqs. 2.6-2.8
+        with the force and torque of each step held constant over it (HeldInputDynamics). A trajectory
+        of this model is its first state and its inputs; its other states are their propagation. */
+    class ZohDynamics : public DynamicsModel
+    {
+      public:
+        /** \brief The model with the integrator \a integrator (default: 8 Runge-Kutta steps per step). */
+        explicit ZohDynamics(HeldInputDynamics integrator = HeldInputDynamics());
+
+        /** \brief The integrator used. */
+        const HeldInputDynamics &integrator() const { return integrator_; }
+
+        /** \brief Turn (rad) added to every rotation bound for the integrator's own error: the Runge-Kutta
+            step is accurate to about 1e-12 rad at the rates of the seed's problems, and this allowance
+            keeps the certified check honest for the motion itself, not only for its integration. */
+        static constexpr double integrationAllowance = 1e-9;
+
+        std::string name() const override { return "zoh"; }
+        Scenario::Dynamics type() const override { return Scenario::Dynamics::Zoh; }
+        void step(const Eigen::Matrix3d &inertia, const SpacecraftSample &from, double timeStep,
+                  SpacecraftSample &to) const override;
+        void between(const Eigen::Matrix3d &inertia, const SpacecraftSample &from, const SpacecraftSample &to,
+                     double timeStep, double s, Eigen::Vector3d &position,
+                     Eigen::Quaterniond &attitude) const override;
+        void motionBound(const Eigen::Matrix3d &inertia, const SpacecraftSample &from,
+                         const SpacecraftSample &to, double timeStep, double s0, double s1,
+                         double &translation, double &rotation) const override;
+        void rebuild(Trajectory &trajectory) const override;
+
+      private:
+        HeldInputDynamics integrator_;
+    };
+}  // namespace ompl_formation
+
+#endif
