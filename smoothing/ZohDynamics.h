@@ -35,6 +35,15 @@ namespace ompl_formation
                          double &translation, double &rotation) const override;
         void rebuild(Trajectory &trajectory) const override;
 
+        /** \brief Re-chooses the inputs of the last two steps of spacecraft \a i (K >= 2) so that the
+            propagation ends at rest at \a goalPosition and \a goalAttitude, and re-propagates those
+            steps: the force in closed form, the torque by Newton's method on the end attitude and rate
+            (a few iterations from inputs that already nearly end there: an optimizer's defects, or the
+            drift of held Euler torques). Returns the remaining end error, max of the position error,
+            the eigen-axis angle (rad) and the end speed and rate. */
+        double steerToRest(Trajectory &trajectory, unsigned int i, const Eigen::Vector3d &goalPosition,
+                           const Eigen::Quaterniond &goalAttitude) const;
+
       private:
         HeldInputDynamics integrator_;
     };

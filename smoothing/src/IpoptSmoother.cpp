@@ -321,7 +321,7 @@ namespace ompl_formation
             return sweeps(session, initial, region);
         if (!std::isfinite(region))
             return session.solve(initial,
-                                 SmootherNlp::Scope::unscreened(everyone, initial.numSteps(), constraints()),
+                                 SmootherNlp::Scope::unscreened(everyone, initial, constraints()),
                                  getProgressCallback());
         if (boxed)
             return boxedRounds(session, initial, everyone);
@@ -385,7 +385,7 @@ namespace ompl_formation
         // an earlier round kept, no box; done when no row left out is violated at the points, which
         // makes the solution a KKT point of the NLP with every row.
         std::vector<SmootherNlp::PathRow> &kept = state.kept;
-        const SmootherNlp::Scope all = SmootherNlp::Scope::unscreened(free, from.numSteps(), constraints());
+        const SmootherNlp::Scope all = SmootherNlp::Scope::unscreened(free, from, constraints());
         return rounds(
             session, from,
             [&](const Candidate &current, int round)
@@ -457,7 +457,7 @@ namespace ompl_formation
                     std::isfinite(region)
                         ? lazyRounds(session, current.trajectory, {i}, region, nullptr, state)
                         : session.solve(current.trajectory,
-                                        SmootherNlp::Scope::unscreened({i}, numSteps, constraints()), nullptr,
+                                        SmootherNlp::Scope::unscreened({i}, current.trajectory, constraints()), nullptr,
                                         &state.duals, &state.duals);
                 current.iterations += move.iterations;
                 timedOut = session.expired();

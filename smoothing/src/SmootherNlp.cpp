@@ -1,5 +1,7 @@
 #include "SmootherNlp.h"
 
+#include "ompl_formation/smoothing/ZohDynamics.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -31,12 +33,18 @@ namespace ompl_formation
         return out;
     }
 
-    SmootherNlp::Scope SmootherNlp::Scope::unscreened(std::vector<unsigned int> free, unsigned int numSteps,
+    unsigned int SmootherNlp::firstFreeStep(const Trajectory &trajectory)
+    {
+        return trajectory.model().type() == Scenario::Dynamics::Zoh ? 1 : 2;
+    }
+
+    SmootherNlp::Scope SmootherNlp::Scope::unscreened(std::vector<unsigned int> free,
+                                                      const Trajectory &trajectory,
                                                       const std::vector<FormationConstraintPtr> &constraints)
     {
         Scope scope;
         const std::vector<unsigned int> rows = involving(free, constraints);
-        for (unsigned int k = 2; k < numSteps; ++k)
+        for (unsigned int k = firstFreeStep(trajectory); k < trajectory.numSteps(); ++k)
             for (const unsigned int c : rows)
                 scope.rows.push_back({k, c});
         scope.free = std::move(free);
@@ -59,7 +67,7 @@ namespace ompl_formation
             turn[i] = 4.0 * std::asin(std::min(1.0, quaternionBox));
         }
         const std::vector<unsigned int> candidates = involving(free, constraints);
-        for (unsigned int k = 2; k < center.numSteps(); ++k)
+        for (unsigned int k = firstFreeStep(center); k < center.numSteps(); ++k)
         {
             const FormationSnapshot snapshot = center.snapshot(k);
             for (const unsigned int c : candidates)
@@ -87,17 +95,23 @@ namespace ompl_formation
           numFree_(static_cast<unsigned int>(free_.size())),
           numSteps_(initial.numSteps()),
           dt_(initial.timeStep()),
+          zoh_(initial.model().type() == Scenario::Dynamics::Zoh),
+          stride_(zoh_ ? 19 : 7),
+          firstFree_(firstFreeStep(initial)),
           solution_(initial),
           positionBox_(scope.positionBox),
           quaternionBox_(scope.quaternionBox)
     {
         assert(numSteps_ >= 2);
-        // Rest at the start (r-dot(0) = 0, w(0) = 0) is r(1) = r(0), q(1) = q(0).
-        for (unsigned int i = 0; i < numSpacecraft_; ++i)
-        {
-            solution_.at(1, i).position = solution_.at(0, i).position;
-            solution_.at(1, i).attitude = solution_.at(0, i).attitude;
-        }
+        if (const auto *model = dynamic_cast<const ZohDynamics *>(&initial.model()))
+            integrator_ = model->integrator();
+        // Euler: rest at the start (r-dot(0) = 0, w(0) = 0) is r(1) = r(0), q(1) = q(0).
+        if (!zoh_)
+            for (unsigned int i = 0; i < numSpacecraft_; ++i)
+            {
+                solution_.at(1, i).position = solution_.at(0, i).position;
+                solution_.at(1, i).attitude = solution_.at(0, i).attitude;
+            }
         solution_.rebuild();
         slot_.assign(numSpacecraft_, -1);
         for (unsigned int s = 0; s < numFree_; ++s)
@@ -111,7 +125,7 @@ namespace ompl_formation
         constraintCoordinates_.resize(constraints_.size());
         for (const PathRow &row : rows_)
         {
-            assert(row.step >= 2 && row.step < numSteps_ && row.constraint < constraints_.size());
+            assert(isFree(row.step) && row.constraint < constraints_.size());
             // Found already; a degenerate point (e.g. coincident centres) emits none: try the next row.
             std::vector<unsigned int> &pattern = constraintCoordinates_[row.constraint];
             if (!pattern.empty())
@@ -127,7 +141,7 @@ namespace ompl_formation
             std::sort(pattern.begin(), pattern.end());
             pattern.erase(std::unique(pattern.begin(), pattern.end()), pattern.end());
         }
-        splitBase_ = static_cast<std::size_t>(numSteps_ + 1) * numFree_ * 7;
+        splitBase_ = static_cast<std::size_t>(numSteps_ + 1) * numFree_ * stride_;
         numVariables_ =
             splitBase_ + (cost_ == CostType::L1 ? static_cast<std::size_t>(numSteps_) * numFree_ * 12 : 0);
         // The fixed spacecraft's entries of the snapshots never change.
@@ -138,7 +152,8 @@ namespace ompl_formation
             for (unsigned int i = 0; i < numSpacecraft_; ++i)
                 snapshots_[k].set(i, solution_.at(k, i).position, solution_.at(k, i).attitude);
         }
-        inputs_.resize(static_cast<std::size_t>(numSteps_) * numFree_);
+        (zoh_ ? rotations_.resize(static_cast<std::size_t>(numSteps_) * numFree_)
+              : inputs_.resize(static_cast<std::size_t>(numSteps_) * numFree_));
         buildStructure();
         buildHessianStructure();
     }
@@ -178,7 +193,26 @@ namespace ompl_formation
         // factorization.
         hessianEntries_.clear();
         EntrySlots slots;
-        for (unsigned int k = 0; k < numSteps_; ++k)
+        for (unsigned int k = 0; k < numSteps_ && zoh_; ++k)
+            for (unsigned int s = 0; s < numFree_; ++s)
+            {
+                // The rotation rows of step k: q(k), w(k), M(k); the quadratic cost: T(k), M(k).
+                std::vector<std::size_t> rotation, inputs;
+                for (unsigned int c = 3; c < 7; ++c)
+                    rotation.push_back(var(k, s, c));
+                for (unsigned int c = 0; c < 3; ++c)
+                    rotation.push_back(var(k, s, rateColumn + c));
+                for (unsigned int c = 0; c < 3; ++c)
+                    rotation.push_back(var(k, s, torqueColumn + c));
+                rotationBlocks_.push_back(makeBlock(rotation, slots));
+                if (cost_ == CostType::Quadratic)
+                {
+                    for (unsigned int c = 0; c < 6; ++c)
+                        inputs.push_back(var(k, s, forceColumn + c));
+                    inputBlocks_.push_back(makeBlock(inputs, slots));
+                }
+            }
+        for (unsigned int k = 0; k < numSteps_ && !zoh_; ++k)
         {
             const unsigned int span = k + 2 <= numSteps_ ? 3 : 2;
             for (unsigned int s = 0; s < numFree_; ++s)
@@ -254,11 +288,14 @@ namespace ompl_formation
         const auto add = [this](Ipopt::Index r, std::size_t col) {
             entries_.push_back({r, static_cast<Ipopt::Index>(col)});
         };
-        for (unsigned int k = 2; k < numSteps_; ++k)
-            for (unsigned int s = 0; s < numFree_; ++s, ++row)
-                for (unsigned int c = 3; c < 7; ++c)
-                    add(row, var(k, s, c));
-        unitRows_ = row;
+        if (zoh_)
+            buildZohStructure(row);
+        else
+            for (unsigned int k = 2; k < numSteps_; ++k)
+                for (unsigned int s = 0; s < numFree_; ++s, ++row)
+                    for (unsigned int c = 3; c < 7; ++c)
+                        add(row, var(k, s, c));
+        modelRows_ = row;
         for (std::size_t r = 0; r < rows_.size(); ++r, ++row)
             for (const std::size_t v : rowVariables(r))
                 add(row, v);
@@ -271,6 +308,11 @@ namespace ompl_formation
                     {
                         add(row, positivePart(k, s, c));
                         add(row, negativePart(k, s, c));
+                        if (zoh_)
+                        {
+                            add(row, var(k, s, forceColumn + c));
+                            continue;
+                        }
                         for (unsigned int m = 0; m < span; ++m)
                         {
                             if (c < 3)
@@ -304,7 +346,14 @@ namespace ompl_formation
                 snapshots_[k].set(i, position(x, k, i), toQuaternion(quaternion(x, k, i)));
         for (unsigned int k = 0; k < numSteps_; ++k)
             for (unsigned int s = 0; s < numFree_; ++s)
-                inputs_[k * numFree_ + s] = computeInputs(x, k, s);
+            {
+                if (zoh_)
+                    rotations_[k * numFree_ + s] =
+                        integrator_.rotate(initial_.inertia(free_[s]), Eigen::Map<const Eigen::Vector3d>(x + var(k, s, rateColumn)),
+                                           Eigen::Map<const Eigen::Vector3d>(x + var(k, s, torqueColumn)), dt_, dt_, true);
+                else
+                    inputs_[k * numFree_ + s] = computeInputs(x, k, s);
+            }
     }
 
     bool SmootherNlp::get_nlp_info(Ipopt::Index &n, Ipopt::Index &m, Ipopt::Index &nnz_jac_g,
@@ -328,11 +377,26 @@ namespace ompl_formation
             {
                 const SpacecraftSample &s = solution_.at(k, free_[f]);
                 const Eigen::Vector4d q = s.attitude.coeffs();
+                for (unsigned int c = 7; c < stride_; ++c)
+                {
+                    // Zoh: rest at both ends, no input after the last step; the rest is free.
+                    const std::size_t v = var(k, f, c);
+                    const bool fixed = (c < forceColumn && !isFree(k)) || k == numSteps_;
+                    x_l[v] = fixed ? 0.0 : -unbounded;
+                    x_u[v] = fixed ? 0.0 : unbounded;
+                }
                 for (unsigned int c = 0; c < 7; ++c)
                 {
                     const std::size_t v = var(k, f, c);
                     const double value = c < 3 ? s.position(c) : q(c - 3);
-                    if (!isFree(k))
+                    // Zoh: q(K) is free and pinned to the goal by the terminal rows (see buildZohStructure).
+                    const bool endAttitude = zoh_ && k == numSteps_ && c >= 3;
+                    if (endAttitude)
+                    {
+                        x_l[v] = -unbounded;
+                        x_u[v] = unbounded;
+                    }
+                    else if (!isFree(k))
                         x_l[v] = x_u[v] = value;
                     else if (c < 3)
                     {
@@ -353,8 +417,9 @@ namespace ompl_formation
         }
         for (std::size_t r = 0; r < numRows_; ++r)
         {
-            g_l[r] = r < unitRows_ ? 1.0 : 0.0;
-            g_u[r] = r < unitRows_ ? 1.0 : r < unitRows_ + rows_.size() ? unbounded : 0.0;
+            const double model = zoh_ ? 0.0 : 1.0;  // defects vanish; |q|^2 = 1
+            g_l[r] = r < modelRows_ ? model : 0.0;
+            g_u[r] = r < modelRows_ ? model : r < modelRows_ + rows_.size() ? unbounded : 0.0;
         }
         return true;
     }
@@ -371,6 +436,13 @@ namespace ompl_formation
                 const SpacecraftSample &s = solution_.at(k, free_[f]);
                 Eigen::Map<Eigen::Vector3d>(x + var(k, f, 0)) = s.position;
                 Eigen::Map<Eigen::Vector4d>(x + var(k, f, 3)) = s.attitude.coeffs();
+                if (zoh_)
+                {
+                    Eigen::Map<Eigen::Vector3d>(x + var(k, f, velocityColumn)) = s.velocity;
+                    Eigen::Map<Eigen::Vector3d>(x + var(k, f, rateColumn)) = s.rate;
+                    Eigen::Map<Eigen::Vector3d>(x + var(k, f, forceColumn)) = s.force;
+                    Eigen::Map<Eigen::Vector3d>(x + var(k, f, torqueColumn)) = s.torque;
+                }
             }
         if (cost_ == CostType::L1)
             for (unsigned int k = 0; k < numSteps_; ++k)
@@ -391,9 +463,9 @@ namespace ompl_formation
 
     bool SmootherNlp::setWarmStart(Duals duals)
     {
-        const std::size_t splitRows = numRows_ - unitRows_ - rows_.size();
+        const std::size_t splitRows = numRows_ - modelRows_ - rows_.size();
         if (duals.lowerBound.size() != numVariables_ || duals.upperBound.size() != numVariables_ ||
-            duals.unit.size() != unitRows_ || duals.split.size() != splitRows ||
+            duals.model.size() != modelRows_ || duals.split.size() != splitRows ||
             duals.path.size() != duals.rows.size())
             return false;
         warm_ = std::move(duals);
@@ -406,15 +478,15 @@ namespace ompl_formation
             return false;
         std::copy(warm_.lowerBound.begin(), warm_.lowerBound.end(), z_L);
         std::copy(warm_.upperBound.begin(), warm_.upperBound.end(), z_U);
-        std::copy(warm_.unit.begin(), warm_.unit.end(), lambda);
+        std::copy(warm_.model.begin(), warm_.model.end(), lambda);
         for (std::size_t r = 0; r < rows_.size(); ++r)
         {
             const auto found = std::lower_bound(warm_.rows.begin(), warm_.rows.end(), rows_[r]);
             const bool kept = found != warm_.rows.end() && !(rows_[r] < *found);
-            lambda[unitRows_ + r] =
+            lambda[modelRows_ + r] =
                 kept ? warm_.path[static_cast<std::size_t>(found - warm_.rows.begin())] : 0.0;
         }
-        std::copy(warm_.split.begin(), warm_.split.end(), lambda + unitRows_ + rows_.size());
+        std::copy(warm_.split.begin(), warm_.split.end(), lambda + modelRows_ + rows_.size());
         return true;
     }
 
@@ -424,6 +496,13 @@ namespace ompl_formation
         if (cost_ == CostType::L1)
             for (std::size_t v = splitBase_; v < numVariables_; ++v)
                 sum += x[v];
+        else if (zoh_)
+        {
+            for (unsigned int k = 0; k < numSteps_; ++k)
+                for (unsigned int s = 0; s < numFree_; ++s)
+                    for (unsigned int c = 0; c < 6; ++c)
+                        sum += x[var(k, s, forceColumn + c)] * x[var(k, s, forceColumn + c)];
+        }
         else
         {
             update(x);
@@ -440,6 +519,14 @@ namespace ompl_formation
         if (cost_ == CostType::L1)
         {
             std::fill(grad_f + splitBase_, grad_f + numVariables_, dt_);
+            return true;
+        }
+        if (zoh_)
+        {
+            for (unsigned int k = 0; k < numSteps_; ++k)
+                for (unsigned int s = 0; s < numFree_; ++s)
+                    for (unsigned int c = 0; c < 6; ++c)
+                        grad_f[var(k, s, forceColumn + c)] = 2.0 * dt_ * x[var(k, s, forceColumn + c)];
             return true;
         }
         update(x);
@@ -463,19 +550,23 @@ namespace ompl_formation
     {
         update(x);
         std::size_t row = 0;
-        for (unsigned int k = 2; k < numSteps_; ++k)
-            for (const unsigned int i : free_)
-                g[row++] = quaternion(x, k, i).squaredNorm();
+        if (zoh_)
+            zohRows(x, g, row);
+        else
+            for (unsigned int k = 2; k < numSteps_; ++k)
+                for (const unsigned int i : free_)
+                    g[row++] = quaternion(x, k, i).squaredNorm();
         for (const PathRow &r : rows_)
             g[row++] = constraints_[r.constraint]->margin(snapshots_[r.step], ConstraintLimit::Safe);
         if (cost_ == CostType::L1)
             for (unsigned int k = 0; k < numSteps_; ++k)
                 for (unsigned int s = 0; s < numFree_; ++s)
                 {
-                    const Inputs &in = inputs_[k * numFree_ + s];
                     for (unsigned int c = 0; c < 6; ++c)
                     {
-                        const double u = c < 3 ? in.force(c) : in.torque(c - 3);
+                        const double u = zoh_ ? x[var(k, s, forceColumn + c)]
+                                         : c < 3 ? inputs_[k * numFree_ + s].force(c)
+                                                 : inputs_[k * numFree_ + s].torque(c - 3);
                         g[row++] = u - x[positivePart(k, s, c)] + x[negativePart(k, s, c)];
                     }
                 }
@@ -503,10 +594,13 @@ namespace ompl_formation
         }
         update(x);
         std::size_t e = 0;
-        for (unsigned int k = 2; k < numSteps_; ++k)
-            for (unsigned int s = 0; s < numFree_; ++s)
-                for (unsigned int c = 3; c < 7; ++c)
-                    values[e++] = 2.0 * x[var(k, s, c)];
+        if (zoh_)
+            zohJacobian(x, values, e);
+        else
+            for (unsigned int k = 2; k < numSteps_; ++k)
+                for (unsigned int s = 0; s < numFree_; ++s)
+                    for (unsigned int c = 3; c < 7; ++c)
+                        values[e++] = 2.0 * x[var(k, s, c)];
         for (std::size_t r = 0; r < rows_.size(); ++r)
         {
             const std::vector<unsigned int> &coordinates = constraintCoordinates_[rows_[r].constraint];
@@ -518,11 +612,16 @@ namespace ompl_formation
             for (unsigned int k = 0; k < numSteps_; ++k)
                 for (unsigned int s = 0; s < numFree_; ++s)
                 {
-                    const Inputs &in = inputs_[k * numFree_ + s];
                     for (unsigned int c = 0; c < 6; ++c)
                     {
                         values[e++] = -1.0;
                         values[e++] = 1.0;
+                        if (zoh_)
+                        {
+                            values[e++] = 1.0;
+                            continue;
+                        }
+                        const Inputs &in = inputs_[k * numFree_ + s];
                         for (unsigned int m = 0; m < in.span; ++m)
                         {
                             if (c < 3)
@@ -555,9 +654,11 @@ namespace ompl_formation
         update(x);
         std::fill(values, values + hessianEntries_.size(), 0.0);
         work_.assign(x, x + numVariables_);
-        const double *l1 = lambda + unitRows_ + rows_.size();
+        const double *l1 = lambda + modelRows_ + rows_.size();
         std::size_t block = 0;
-        for (unsigned int k = 0; k < numSteps_; ++k)
+        if (zoh_)
+            zohHessian(x, obj_factor, lambda, values);
+        for (unsigned int k = 0; k < numSteps_ && !zoh_; ++k)
             for (unsigned int s = 0; s < numFree_; ++s, ++block)
             {
                 // Torque terms: obj_factor dt |M|^2 (quadratic) or sum_c lambda_c M_c (L1, the rows u - p +
@@ -610,7 +711,7 @@ namespace ompl_formation
             const std::vector<unsigned int> &involved = constraintInvolved_[rows_[r].constraint];
             FormationSnapshot &snap = snapshots_[k];
             addDifferencedHessian(
-                pathBlocks_[r], lambda[unitRows_ + r],
+                pathBlocks_[r], lambda[modelRows_ + r],
                 [&](Eigen::VectorXd &g)
                 {
                     for (const unsigned int i : involved)
@@ -623,6 +724,168 @@ namespace ompl_formation
                 snap.set(i, position(x, k, i), toQuaternion(quaternion(x, k, i)));
         }
         return true;
+    }
+
+    HeldInputDynamics::Rotation SmootherNlp::rotation(const double *x, unsigned int k, unsigned int s) const
+    {
+        const std::size_t index = static_cast<std::size_t>(k) * numFree_ + s;
+        const Eigen::Map<const Eigen::Vector3d> rate(x + var(k, s, rateColumn)),
+            torque(x + var(k, s, torqueColumn)), cachedRate(cachedX_.data() + var(k, s, rateColumn)),
+            cachedTorque(cachedX_.data() + var(k, s, torqueColumn));
+        if (rate == cachedRate && torque == cachedTorque)
+            return rotations_[index];
+        return integrator_.rotate(initial_.inertia(free_[s]), rate, torque, dt_, dt_, true);
+    }
+
+    void SmootherNlp::buildZohStructure(Ipopt::Index &row)
+    {
+        const auto add = [this](Ipopt::Index r, std::size_t col) {
+            entries_.push_back({r, static_cast<Ipopt::Index>(col)});
+        };
+        // Per step and free spacecraft: 3 position, 3 velocity, 4 attitude and 3 rate defects.
+        for (unsigned int k = 0; k < numSteps_; ++k)
+            for (unsigned int s = 0; s < numFree_; ++s)
+            {
+                for (unsigned int c = 0; c < 3; ++c, ++row)
+                    for (const std::size_t v : {var(k + 1, s, c), var(k, s, c), var(k, s, velocityColumn + c),
+                                                var(k, s, forceColumn + c)})
+                        add(row, v);
+                for (unsigned int c = 0; c < 3; ++c, ++row)
+                    for (const std::size_t v : {var(k + 1, s, velocityColumn + c), var(k, s, velocityColumn + c),
+                                                var(k, s, forceColumn + c)})
+                        add(row, v);
+                for (unsigned int a = 0; a < 4; ++a, ++row)
+                {
+                    add(row, var(k + 1, s, 3 + a));
+                    for (unsigned int c = 0; c < 4; ++c)
+                        add(row, var(k, s, 3 + c));
+                    for (unsigned int c = 0; c < 3; ++c)
+                        add(row, var(k, s, rateColumn + c));
+                    for (unsigned int c = 0; c < 3; ++c)
+                        add(row, var(k, s, torqueColumn + c));
+                }
+                for (unsigned int a = 0; a < 3; ++a, ++row)
+                {
+                    add(row, var(k + 1, s, rateColumn + a));
+                    for (unsigned int c = 0; c < 3; ++c)
+                        add(row, var(k, s, rateColumn + c));
+                    for (unsigned int c = 0; c < 3; ++c)
+                        add(row, var(k, s, torqueColumn + c));
+                }
+            }
+        // The end attitude: the vector part of conj(goal) * q(K) vanishes (3 rows, linear). A fixed q(K)
+        // with its 4 defect rows would make the Jacobian rank deficient: the turns are unit, so the
+        // defects' components along q conserve |q| from q(0) and one of the 4 rows is redundant.
+        for (unsigned int s = 0; s < numFree_; ++s)
+            for (unsigned int a = 0; a < 3; ++a, ++row)
+                for (unsigned int c = 0; c < 4; ++c)
+                    add(row, var(numSteps_, s, 3 + c));
+    }
+
+    Eigen::Matrix<double, 3, 4> SmootherNlp::goalRows(unsigned int s) const
+    {
+        const Eigen::Quaterniond &goal = solution_.at(numSteps_, free_[s]).attitude;
+        Eigen::Matrix4d left;
+        HeldInputDynamics::compose(goal.conjugate().coeffs(), Eigen::Vector4d::Zero(), nullptr, &left);
+        return left.topRows<3>();
+    }
+
+    void SmootherNlp::zohRows(const double *x, double *g, std::size_t &row) const
+    {
+        const double half = 0.5 * dt_ * dt_;
+        for (unsigned int k = 0; k < numSteps_; ++k)
+            for (unsigned int s = 0; s < numFree_; ++s)
+            {
+                const auto at = [&](unsigned int m, unsigned int c) { return x[var(k + m, s, c)]; };
+                for (unsigned int c = 0; c < 3; ++c)
+                    g[row++] = at(1, c) - at(0, c) - dt_ * at(0, velocityColumn + c) - half * at(0, forceColumn + c);
+                for (unsigned int c = 0; c < 3; ++c)
+                    g[row++] = at(1, velocityColumn + c) - at(0, velocityColumn + c) - dt_ * at(0, forceColumn + c);
+                const HeldInputDynamics::Rotation &r = rotations_[static_cast<std::size_t>(k) * numFree_ + s];
+                const Eigen::Vector4d next = HeldInputDynamics::compose(
+                    Eigen::Map<const Eigen::Vector4d>(x + var(k, s, 3)), r.turn);
+                for (unsigned int a = 0; a < 4; ++a)
+                    g[row++] = at(1, 3 + a) - next(a);
+                for (unsigned int a = 0; a < 3; ++a)
+                    g[row++] = at(1, rateColumn + a) - r.rate(a);
+            }
+        for (unsigned int s = 0; s < numFree_; ++s)
+        {
+            const Eigen::Vector3d error = goalRows(s) * Eigen::Map<const Eigen::Vector4d>(x + var(numSteps_, s, 3));
+            for (unsigned int a = 0; a < 3; ++a)
+                g[row++] = error(a);
+        }
+    }
+
+    void SmootherNlp::zohJacobian(const double *x, double *values, std::size_t &e) const
+    {
+        for (unsigned int k = 0; k < numSteps_; ++k)
+            for (unsigned int s = 0; s < numFree_; ++s)
+            {
+                for (unsigned int c = 0; c < 3; ++c)
+                    for (const double v : {1.0, -1.0, -dt_, -0.5 * dt_ * dt_})
+                        values[e++] = v;
+                for (unsigned int c = 0; c < 3; ++c)
+                    for (const double v : {1.0, -1.0, -dt_})
+                        values[e++] = v;
+                const HeldInputDynamics::Rotation &r = rotations_[static_cast<std::size_t>(k) * numFree_ + s];
+                Eigen::Matrix4d dq, dturn;
+                HeldInputDynamics::compose(Eigen::Map<const Eigen::Vector4d>(x + var(k, s, 3)), r.turn, &dq,
+                                           &dturn);
+                const HeldInputDynamics::TurnJacobian dz = dturn * r.dTurn;
+                for (unsigned int a = 0; a < 4; ++a)
+                {
+                    values[e++] = 1.0;
+                    for (unsigned int c = 0; c < 4; ++c)
+                        values[e++] = -dq(a, c);
+                    for (unsigned int c = 0; c < 6; ++c)
+                        values[e++] = -dz(a, c);
+                }
+                for (unsigned int a = 0; a < 3; ++a)
+                {
+                    values[e++] = 1.0;
+                    for (unsigned int c = 0; c < 6; ++c)
+                        values[e++] = -r.dRate(a, c);
+                }
+            }
+        for (unsigned int s = 0; s < numFree_; ++s)
+        {
+            const Eigen::Matrix<double, 3, 4> rows = goalRows(s);
+            for (unsigned int a = 0; a < 3; ++a)
+                for (unsigned int c = 0; c < 4; ++c)
+                    values[e++] = rows(a, c);
+        }
+    }
+
+    void SmootherNlp::zohHessian(const double *, double objFactor, const double *lambda, double *values)
+    {
+        std::size_t block = 0;
+        for (unsigned int k = 0; k < numSteps_; ++k)
+            for (unsigned int s = 0; s < numFree_; ++s, ++block)
+            {
+                // Only the attitude and rate defects are nonlinear: -lq . (q(k) * p(w, M)) - lw . w'(w, M).
+                const Eigen::Map<const Eigen::Vector4d> lq(lambda + block * 13 + 6);
+                const Eigen::Map<const Eigen::Vector3d> lw(lambda + block * 13 + 10);
+                addDifferencedHessian(
+                    rotationBlocks_[block], 1.0,
+                    [&](Eigen::VectorXd &g)
+                    {
+                        const HeldInputDynamics::Rotation r = rotation(work_.data(), k, s);
+                        Eigen::Matrix4d dq, dturn;
+                        HeldInputDynamics::compose(Eigen::Map<const Eigen::Vector4d>(work_.data() + var(k, s, 3)),
+                                                   r.turn, &dq, &dturn);
+                        g.head<4>() = -dq.transpose() * lq;
+                        g.tail<6>() = -(dturn * r.dTurn).transpose() * lq - r.dRate.transpose() * lw;
+                    },
+                    values);
+                if (cost_ == CostType::Quadratic)
+                {
+                    // dt (|T|^2 + |M|^2): constant diagonal.
+                    const HessianBlock &b = inputBlocks_[block];
+                    for (std::size_t a = 0; a < 6; ++a)
+                        values[b.slots[a * (a + 1) / 2 + a]] += 2.0 * dt_ * objFactor;
+                }
+            }
     }
 
     bool SmootherNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number obj_value,
@@ -646,16 +909,16 @@ namespace ompl_formation
             return;
         if (z_L != nullptr && z_U != nullptr && lambda != nullptr)
         {
-            const double *path = lambda + unitRows_, *split = path + rows_.size();
+            const double *path = lambda + modelRows_, *split = path + rows_.size();
             duals_.lowerBound.assign(z_L, z_L + numVariables_);
             duals_.upperBound.assign(z_U, z_U + numVariables_);
-            duals_.unit.assign(lambda, path);
+            duals_.model.assign(lambda, path);
             duals_.rows = rows_;
             duals_.path.assign(path, split);
             duals_.split.assign(split, lambda + numRows_);
         }
         boxActive_ = false;
-        for (unsigned int k = 2; k < numSteps_; ++k)
+        for (unsigned int k = firstFree_; k < numSteps_; ++k)
             for (unsigned int f = 0; f < numFree_; ++f)
             {
                 const SpacecraftSample &s = solution_.at(k, free_[f]);
@@ -670,9 +933,24 @@ namespace ompl_formation
         for (unsigned int k = 0; k <= numSteps_; ++k)
             for (const unsigned int i : free_)
             {
-                solution_.at(k, i).position = position(x, k, i);
-                solution_.at(k, i).attitude = toQuaternion(quaternion(x, k, i));
+                SpacecraftSample &sample = solution_.at(k, i);
+                sample.position = position(x, k, i);
+                sample.attitude = toQuaternion(quaternion(x, k, i));
+                if (zoh_)
+                {
+                    const unsigned int s = static_cast<unsigned int>(slot_[i]);
+                    sample.velocity = Eigen::Map<const Eigen::Vector3d>(x + var(k, s, velocityColumn));
+                    sample.rate = Eigen::Map<const Eigen::Vector3d>(x + var(k, s, rateColumn));
+                    sample.force = Eigen::Map<const Eigen::Vector3d>(x + var(k, s, forceColumn));
+                    sample.torque = Eigen::Map<const Eigen::Vector3d>(x + var(k, s, torqueColumn));
+                }
             }
+        // Zoh: the states become the propagation of the inputs, so the written trajectory is the motion
+        // its inputs produce whatever the defects Ipopt left; the last two steps then absorb the end error
+        // those defects add up to (Ipopt's tolerance), and the check between the points decides.
         solution_.rebuild();
+        if (const auto *zoh = dynamic_cast<const ZohDynamics *>(&initial_.model()))
+            for (const unsigned int i : free_)
+                zoh->steerToRest(solution_, i, initial_.at(numSteps_, i).position, initial_.at(numSteps_, i).attitude);
     }
 }  // namespace ompl_formation

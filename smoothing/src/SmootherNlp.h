@@ -3,6 +3,7 @@
 
 #include "StepInputs.h"
 #include "ompl_formation/smoothing/DiscreteDynamics.h"
+#include "ompl_formation/smoothing/HeldInputDynamics.h"
 #include "ompl_formation/smoothing/Smoother.h"
 
 #include <IpTNLP.hpp>
@@ -17,11 +18,20 @@ namespace ompl_formation
 {
     /** \brief Ipopt adapter of IpoptSmoother (private). It optimizes the spacecraft of a Scope (all of
         them for the joint problem, one for the seed's per-spacecraft decomposition), the others staying
-        as in the initial trajectory. Variable x[(k F + s) 7 + c] for the s-th free spacecraft (F of
-        them): c = 0..2 r(k), c = 3..6 q(k) (x, y, z, w), k = 0..K; for the L1 cost then, per (k < K, s)
-        and input component u (T(k), then M(k)), its positive and negative parts p, n >= 0. Rows:
-        |q|^2 = 1 at free points k = 2..K-1, the safe margins of the Scope's (step, constraint) pairs,
-        then (L1) u - p + n = 0 for every input component; the L1 cost is dt sum (p + n). */
+        as in the initial trajectory. Variable x[(k F + s) B + c] for the s-th free spacecraft (F of
+        them), k = 0..K: c = 0..2 r(k), c = 3..6 q(k) (x, y, z, w); with the trajectory's model
+        - EulerDynamics (B = 7): nothing else per point; the inputs are the functions of r and q of
+          Eqs. 2.22-2.25, and the model rows are |q|^2 = 1 at the free points k = 2..K-1;
+        - ZohDynamics (B = 19, direct multiple shooting of Eq. 2.18): c = 7..9 r-dot(k), 10..12 w(k),
+          13..15 T(k), 16..18 M(k) (held over step k; zero at K), and the model rows are, per step k < K
+          and free spacecraft, r(k+1) - r(k) - dt r-dot(k) - dt^2/2 T(k), r-dot(k+1) - r-dot(k) - dt T(k)
+          (exact, linear), q(k+1) - q(k) * p(w(k), M(k)) and w(k+1) - w'(w(k), M(k)) with p, w' the
+          turn and rate of HeldInputDynamics (first derivatives exact; Hessian blocks by central
+          differences of them). The free points are k = 1..K-1 (k = 0 and K at rest at the ends).
+        For the L1 cost then, per (k < K, s) and input component u (T(k), then M(k)), its positive and
+        negative parts p, n >= 0. Rows: the model rows, the safe margins of the Scope's (step,
+        constraint) pairs, then (L1) u - p + n = 0 for every input component; the L1 cost is
+        dt sum (p + n). */
     class SmootherNlp : public Ipopt::TNLP
     {
       public:
@@ -36,6 +46,10 @@ namespace ompl_formation
                 return step < other.step || (step == other.step && constraint < other.constraint);
             }
         };
+
+        /** \brief The first point of \a trajectory the NLP moves: 2 with EulerDynamics (r(1) = r(0) and
+            q(1) = q(0) are rest at the start), 1 with ZohDynamics (the states at 0 are the rest). */
+        static unsigned int firstFreeStep(const Trajectory &trajectory);
 
         /** \brief Indices of the \a constraints that involve one of the spacecraft \a free
             (increasing). */
@@ -54,8 +68,8 @@ namespace ompl_formation
             double quaternionBox{std::numeric_limits<double>::infinity()};
 
             /** \brief The spacecraft \a free (increasing), every constraint that involves one of them at
-                every free point k = 2..K-1 (all spacecraft: the whole NLP). */
-            static Scope unscreened(std::vector<unsigned int> free, unsigned int numSteps,
+                every free point of \a trajectory (firstFreeStep() .. K-1; all spacecraft: the whole NLP). */
+            static Scope unscreened(std::vector<unsigned int> free, const Trajectory &trajectory,
                                     const std::vector<FormationConstraintPtr> &constraints);
             /** \brief The spacecraft \a free (increasing) inside the box (\a positionBox, \a quaternionBox)
                 around \a center, the others fixed, with only the rows that can become active in it:
@@ -75,7 +89,7 @@ namespace ompl_formation
             multipliers, per row of the unit and split rows, per path row (ordered) its multiplier. */
         struct Duals
         {
-            std::vector<double> lowerBound, upperBound, unit, split;
+            std::vector<double> lowerBound, upperBound, model, split;
             std::vector<PathRow> rows;
             std::vector<double> path;
 
@@ -152,8 +166,10 @@ namespace ompl_formation
         /** Variable c of the s-th free spacecraft at point k. */
         std::size_t var(unsigned int k, unsigned int s, unsigned int c) const
         {
-            return (static_cast<std::size_t>(k) * numFree_ + s) * 7 + c;
+            return (static_cast<std::size_t>(k) * numFree_ + s) * stride_ + c;
         }
+        /** ZohDynamics: the first of the layout's state and input columns. */
+        static constexpr unsigned int velocityColumn = 7, rateColumn = 10, forceColumn = 13, torqueColumn = 16;
         /** The variables p and n of input component c (0..2 force, 3..5 torque) of step k, u = p - n. */
         std::size_t positivePart(unsigned int k, unsigned int s, unsigned int c) const
         {
@@ -203,7 +219,18 @@ namespace ompl_formation
                            const std::vector<unsigned int> &coordinates, double *out);
         /** The variables of path row r, in the order of its constraint's constraintCoordinates_. */
         std::vector<std::size_t> rowVariables(std::size_t r) const;
-        bool isFree(unsigned int k) const { return k >= 2 && k < numSteps_; }
+        bool isFree(unsigned int k) const { return k >= firstFree_ && k < numSteps_; }
+        /** ZohDynamics: the rotation of step k of the s-th free spacecraft from the variables at work_
+            (or the cached one when its rate and torque are those of the cache). */
+        HeldInputDynamics::Rotation rotation(const double *x, unsigned int k, unsigned int s) const;
+        /** ZohDynamics: the model rows' parts of the problem (see the class doc). */
+        void buildZohStructure(Ipopt::Index &row);
+        void zohRows(const double *x, double *g, std::size_t &row) const;
+        /** ZohDynamics: the terminal rows of the s-th free spacecraft, vec(conj(goal) * q(K)) = these rows
+            times q(K). */
+        Eigen::Matrix<double, 3, 4> goalRows(unsigned int s) const;
+        void zohJacobian(const double *x, double *values, std::size_t &e) const;
+        void zohHessian(const double *x, double objFactor, const double *lambda, double *values);
         /** Writes warm_'s multipliers into Ipopt's arrays; false if there are none. */
         bool warmStart(double *z_L, double *z_U, double *lambda) const;
 
@@ -221,17 +248,24 @@ namespace ompl_formation
         /** Per constraint with a row: the codes 7 i + c of the free coordinates its gradient uses. */
         std::vector<std::vector<unsigned int>> constraintCoordinates_;
         unsigned int numSpacecraft_, numFree_, numSteps_;
+        /** Whether the trajectory's model is ZohDynamics, its integrator, and the layout's stride. */
+        bool zoh_;
+        HeldInputDynamics integrator_;
+        unsigned int stride_, firstFree_;
         double dt_;
         std::size_t splitBase_, numVariables_{0}, numRows_{0};
-        std::size_t unitRows_{0};
+        /** The model rows come first: |q|^2 = 1 (Euler) or the step defects (zoh). */
+        std::size_t modelRows_{0};
         std::vector<Entry> entries_;
         std::vector<Entry> hessianEntries_;
-        std::vector<HessianBlock> inputBlocks_, positionBlocks_, pathBlocks_;
+        std::vector<HessianBlock> inputBlocks_, positionBlocks_, pathBlocks_, rotationBlocks_;
         std::vector<double> work_;
         // Cache of the last point.
         std::vector<double> cachedX_;
         std::vector<FormationSnapshot> snapshots_;
         std::vector<Inputs> inputs_;
+        /** ZohDynamics: per (k < K, s) the rotation of the cached point, with derivatives. */
+        std::vector<HeldInputDynamics::Rotation> rotations_;
         std::vector<GradientEntry> scratch_;
         Trajectory solution_;
         Duals warm_, duals_;

@@ -1,5 +1,7 @@
 #include "ompl_formation/smoothing/TimeParameterization.h"
 
+#include "ompl_formation/smoothing/ZohDynamics.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -164,6 +166,10 @@ namespace ompl_formation
             for (unsigned int i = 0; i < space_->getNumSpacecraft(); ++i)
                 propagated.at(k, i) = trajectory.at(k, i);
         propagated.rebuild();
+        // Held Euler torques drift from the path's attitudes; the last two steps bring it to the goal.
+        if (const auto *zoh = dynamic_cast<const ZohDynamics *>(model_.get()))
+            for (unsigned int i = 0; i < space_->getNumSpacecraft(); ++i)
+                zoh->steerToRest(propagated, i, trajectory.at(steps, i).position, trajectory.at(steps, i).attitude);
         return propagated;
     }
 }  // namespace ompl_formation

@@ -2,6 +2,11 @@
 
 #include "ompl_formation/smoothing/Trajectory.h"
 
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cassert>
+
 namespace ompl_formation
 {
     namespace
@@ -63,5 +68,60 @@ namespace ompl_formation
             trajectory.at(last, i).force.setZero();
             trajectory.at(last, i).torque.setZero();
         }
+    }
+
+    double ZohDynamics::steerToRest(Trajectory &trajectory, unsigned int i, const Eigen::Vector3d &goalPosition,
+                                    const Eigen::Quaterniond &goalAttitude) const
+    {
+        const unsigned int last = trajectory.numSteps();
+        assert(last >= 2);
+        const double dt = trajectory.timeStep();
+        const Eigen::Matrix3d &inertia = trajectory.inertia(i);
+        SpacecraftSample &a = trajectory.at(last - 2, i), &b = trajectory.at(last - 1, i);
+        // Two held forces from (r, v): v + dt (Ta + Tb) = 0 and r + 1.5 dt v + dt^2 Ta = goal.
+        a.force = (goalPosition - a.position - 1.5 * dt * a.velocity) / (dt * dt);
+        b.force = -a.velocity / dt - a.force;
+        // Two held torques: Newton on [vec(conj(goal) * q(K)); w(K)] = 0, Jacobian by central differences.
+        using Vector6d = Eigen::Matrix<double, 6, 1>;
+        const auto residual = [&](const Vector6d &torques)
+        {
+            SpacecraftSample from = a, middle, end;
+            from.torque = torques.head<3>();
+            step(inertia, from, dt, middle);
+            middle.force.setZero();
+            middle.torque = torques.tail<3>();
+            step(inertia, middle, dt, end);
+            Vector6d r;
+            r.head<3>() = (goalAttitude.conjugate() * end.attitude).vec();
+            if ((goalAttitude.conjugate() * end.attitude).w() < 0.0)
+                r.head<3>() = -r.head<3>();
+            r.tail<3>() = end.rate;
+            return r;
+        };
+        Vector6d torques;
+        torques << a.torque, b.torque;
+        for (int iteration = 0; iteration < 20; ++iteration)
+        {
+            const Vector6d r = residual(torques);
+            if (r.lpNorm<Eigen::Infinity>() < 1e-14)
+                break;
+            Eigen::Matrix<double, 6, 6> jacobian;
+            const double h = 1e-7 * std::max(1.0, torques.lpNorm<Eigen::Infinity>());
+            for (int c = 0; c < 6; ++c)
+            {
+                Vector6d plus = torques, minus = torques;
+                plus(c) += h;
+                minus(c) -= h;
+                jacobian.col(c) = (residual(plus) - residual(minus)) / (2.0 * h);
+            }
+            torques -= jacobian.partialPivLu().solve(r);
+        }
+        a.torque = torques.head<3>();
+        b.torque = torques.tail<3>();
+        step(inertia, a, dt, b);
+        step(inertia, b, dt, trajectory.at(last, i));
+        const SpacecraftSample &end = trajectory.at(last, i);
+        return std::max({(end.position - goalPosition).norm(), end.attitude.angularDistance(goalAttitude),
+                         end.velocity.norm(), end.rate.norm()});
     }
 }  // namespace ompl_formation
