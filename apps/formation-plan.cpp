@@ -221,14 +221,19 @@ int main(int argc, char **argv)
         log(verification.valid ? "path re-verified: every waypoint valid, every motion certified"
                                : "path verification FAILED: " + verification.message);
     }
-    bool solved = exact && verification.valid;
-    if (solved && smoothing)
+    // The path's own outcome, kept apart from the smoothing's: a verified path is written and summarized
+    // as such even when no trajectory passes its check.
+    const bool pathVerified = exact && verification.valid;
+    bool solved = pathVerified;
+    bool trajectoryWritten = false;
+    if (pathVerified && smoothing)
     {
         try
         {
             // A smoother never hands back a trajectory that fails its check; if none passes, the
             // maneuver is not solved and no trajectory is written.
-            solved = smoothing->run(*formation, *path, o.out, log);
+            trajectoryWritten = smoothing->run(*formation, *path, o.out, log);
+            solved = trajectoryWritten;
         }
         catch (const std::exception &e)
         {
@@ -239,7 +244,7 @@ int main(int argc, char **argv)
 
     try
     {
-        if (exact && verification.valid)
+        if (pathVerified)
             apps::PathWriter::write(setup, *path, o.out);
         AtomicFile file(o.out + "/summary.json");
         JsonWriter json(file.stream());
@@ -264,7 +269,7 @@ int main(int argc, char **argv)
             json.field("iterations", samples->load());
         else
             json.null("iterations");
-        if (solved)
+        if (pathVerified)
             json.field("path_length", path->length())
                 .field("min_margin", verification.minMargin)
                 .field("num_waypoints", static_cast<int>(path->getStateCount()))
@@ -276,7 +281,7 @@ int main(int argc, char **argv)
         if (smoothing)
             smoothing->summarize(json);
         else
-            json.field("smoother", "none");
+            json.field("smoother", "none").null("dynamics");
         json.endObject();
         file.commit();
     }
@@ -285,7 +290,15 @@ int main(int argc, char **argv)
         std::cerr << "formation-plan: " << e.what() << "\n";
         return 2;
     }
-    log(solved ? "wrote " + o.out + "/{path.csv,path.json,summary.json}"
-               : "not solved; wrote " + o.out + "/summary.json");
+    {
+        std::string files = pathVerified ? "path.csv,path.json," : "";
+        if (trajectoryWritten)
+            files += "trajectory.csv,trajectory.json,";
+        std::string line =
+            (solved ? "wrote " : "not solved; wrote ") + o.out + "/{" + files + "summary.json}";
+        if (pathVerified && smoothing && !trajectoryWritten)
+            line += "; no trajectory file was written (no trajectory passed the verification)";
+        log(line);
+    }
     return solved ? 0 : 1;
 }

@@ -100,11 +100,59 @@ namespace ompl_formation
             ZohDynamics its inputs (the Euler inputs of those points, Eqs. 2.22-2.25) are propagated
             from the start (Eq. 2.18): positions then follow the quadratic spline whose control points
             are those configurations, and attitudes drift from the path by the Euler map's error, so
-            it is a starting point for a smoother, not a certified plan.
+            it is a starting point for a smoother, not a certified plan (computeOnPath() is the plan).
             \throws std::invalid_argument on an empty path or a T shorter than 2 dt. */
         Trajectory compute(const ompl::geometric::PathGeometric &path) const;
 
+        /** \brief The plan itself, timed, exactly on the certified path: what `formation-plan --smoother
+            none` writes.
+
+            Every waypoint of \a path is a point of the trajectory where the formation is at rest, and
+            each direct motion between waypoints w-1 and w (Eq. 2.17) is flown rest to rest with one
+            fraction profile f(t) shared by all spacecraft: r_i(t) = r_i(w-1) + f(t) (r_i(w) - r_i(w-1)),
+            q_i(t) = slerp(q_i(w-1), q_i(w), f(t)), so the path's certified motions are kept, timing
+            aside. A motion takes K_m = max(2, ceil(L_m / (v dt))) steps of the time step dt, L_m the
+            largest length ||dr|| + Ka angle of a single spacecraft in it and v the nominal speed; the
+            duration is set by v, not by the total time (which is ignored here) nor by getMinSteps().
+            Zero-length motions (identical consecutive waypoints) are skipped; a path without motion
+            gives 2 steps at rest at its first state.
+
+            The profile is getProfile()'s, with f piecewise quadratic (second derivative a_j held over
+            step j, sum a_j = 0): ConstantSpeed pushes in the first step and stops in the last
+            (a_0 = -a_{K_m-1}), ParabolicSpeed has a_j proportional to K_m - 1 - 2 j; a is scaled so
+            that f = 1 at the end under held-input propagation.
+            - ZohDynamics: the free data are set (first state at rest, force T_i = a_j dr_i, torque
+              M_i = J (a_j theta_i u_i) + w_mid x (J w_mid), theta_i u_i the body-frame eigen-axis turn of
+              the motion and w_mid = f-dot(middle of step j) theta_i u_i) and propagated. For a spherical
+              inertia w x J w = 0 and the propagation is on the path up to the integrator's accuracy
+              (about 1e-12); for another inertia the gyroscopic term is only held at its mid-step value,
+              so the propagation leaves the path slightly and the certified check (TrajectoryVerifier)
+              decides whether it is still valid.
+            - EulerDynamics: the points are the path's configurations at the fractions f(j), and each
+              motion starts with one extra step holding its first waypoint so that the Euler velocity
+              (a forward difference) is zero there; the model's motion between points (straight line,
+              slerp) stays on the path exactly.
+            \throws std::invalid_argument on an empty path. */
+        Trajectory computeOnPath(const ompl::geometric::PathGeometric &path) const;
+
       private:
+        /** The rest-to-rest profile of one motion of \a steps K steps: held second derivatives a_j
+            (1/s^2, j < K), fractions f_j and speeds f-dot_j (1/s) at the points (j = 0..K, f_K = 1). */
+        struct RestToRest
+        {
+            std::vector<double> acceleration, fraction, speed;
+        };
+
+        /** The profile of getProfile() over \a steps >= 2 steps, scaled so that f_K = 1. */
+        RestToRest restToRest(unsigned int steps) const;
+
+        /** Length ||dr|| + Ka angle of spacecraft \a i's direct motion from \a a to \a b (the space's
+            metric for one spacecraft). */
+        double motionLength(const ompl::base::State *a, const ompl::base::State *b, unsigned int i) const;
+
+        /** ceil(\a length / (v dt)), at most 1e6 (no minimum). */
+        unsigned int stepsForLength(double length) const;
+
         FormationStateSpacePtr space_;
         double timeStep_{1.0};
         std::optional<double> totalTime_;

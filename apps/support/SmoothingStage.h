@@ -23,18 +23,23 @@ namespace ompl_formation::apps
             \throws std::invalid_argument on other names. */
         SmoothingStage(std::string smoother, const std::string &cost, std::string decomposition = "");
 
-        /** \brief Runs on \a path of \a setup, printing progress to \a log, writing into \a dir.
-            Returns false if no trajectory passed verification (nothing is written then). */
+        /** \brief Runs on \a path of \a setup, printing progress to \a log, writing trajectory.csv and
+            trajectory.json into \a dir. With the smoother "none" the trajectory is
+            TimeParameterization::computeOnPath()'s (the plan itself, rest at every waypoint), checked by
+            TrajectoryVerifier like a smoothed one. Returns false if no trajectory passed verification
+            (no trajectory file is written then). */
         bool run(const FormationSetup &setup, const ompl::geometric::PathGeometric &path,
                  const std::string &dir, const ProgressLog &log);
 
-        /** \brief Adds the smoothing fields of summary.json. */
+        /** \brief Adds the smoothing fields of summary.json, among them "dynamics" ("zoh" or "euler":
+            the trajectory's DynamicsModel::name(); null before run()). */
         void summarize(JsonWriter &json) const;
 
       private:
         std::string smoother_;
         CostType cost_;
         std::string decomposition_;
+        std::string dynamics_;
         std::optional<SmoothingResult> result_;
     };
 }  // namespace ompl_formation::apps

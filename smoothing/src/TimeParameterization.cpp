@@ -87,21 +87,154 @@ namespace ompl_formation
             return static_cast<unsigned int>(steps);
         }
         double longest = 0.0;
-        const double ka = space_->getOrientationWeight();
         for (unsigned int i = 0; i < space_->getNumSpacecraft(); ++i)
         {
             double length = 0.0;
             for (std::size_t w = 1; w < path.getStateCount(); ++w)
-            {
-                const auto *a = path.getState(w - 1), *b = path.getState(w);
-                length += (space_->getPosition(b, i) - space_->getPosition(a, i)).norm() +
-                          ka * FormationStateSpace::rotationAngle(space_->getAttitude(a, i),
-                                                                  space_->getAttitude(b, i));
-            }
+                length += motionLength(path.getState(w - 1), path.getState(w), i);
             longest = std::max(longest, length);
         }
-        const double steps = std::ceil(longest / (nominalSpeed_ * timeStep_));
-        return std::max(minSteps_, static_cast<unsigned int>(std::min(steps, 1e6)));
+        return std::max(minSteps_, stepsForLength(longest));
+    }
+
+    double TimeParameterization::motionLength(const ompl::base::State *a, const ompl::base::State *b,
+                                              unsigned int i) const
+    {
+        return (space_->getPosition(b, i) - space_->getPosition(a, i)).norm() +
+               space_->getOrientationWeight() *
+                   FormationStateSpace::rotationAngle(space_->getAttitude(a, i), space_->getAttitude(b, i));
+    }
+
+    unsigned int TimeParameterization::stepsForLength(double length) const
+    {
+        return static_cast<unsigned int>(std::min(std::ceil(length / (nominalSpeed_ * timeStep_)), 1e6));
+    }
+
+    TimeParameterization::RestToRest TimeParameterization::restToRest(unsigned int steps) const
+    {
+        RestToRest p;
+        p.acceleration.assign(steps, 0.0);
+        if (profile_ == Profile::ConstantSpeed)
+        {
+            p.acceleration.front() = 1.0;
+            p.acceleration.back() = -1.0;
+        }
+        else
+            for (unsigned int j = 0; j < steps; ++j)
+                p.acceleration[j] = steps - 1.0 - 2.0 * j;
+        // The held-input recursion is linear in the accelerations: run it once with the unscaled shape,
+        // then scale everything by 1 / f_K so that the motion ends exactly at its waypoint.
+        const double dt = timeStep_;
+        p.fraction.assign(steps + 1, 0.0);
+        p.speed.assign(steps + 1, 0.0);
+        for (unsigned int j = 0; j < steps; ++j)
+        {
+            p.fraction[j + 1] = p.fraction[j] + p.speed[j] * dt + 0.5 * p.acceleration[j] * dt * dt;
+            p.speed[j + 1] = p.speed[j] + p.acceleration[j] * dt;
+        }
+        const double scale = 1.0 / p.fraction.back();
+        for (auto *values : {&p.acceleration, &p.fraction, &p.speed})
+            for (double &v : *values)
+                v *= scale;
+        // Both are exact in exact arithmetic; the rounding is not kept.
+        p.fraction.back() = 1.0;
+        p.speed.back() = 0.0;
+        return p;
+    }
+
+    Trajectory TimeParameterization::computeOnPath(const ompl::geometric::PathGeometric &path) const
+    {
+        const std::size_t count = path.getStateCount();
+        if (count == 0)
+            throw std::invalid_argument("TimeParameterization::computeOnPath: the path is empty");
+        const unsigned int n = space_->getNumSpacecraft();
+        const bool euler = model_->type() == Scenario::Dynamics::Euler;
+        // Euler's velocity at a point is the forward difference to the next one: one step holding the
+        // waypoint makes the formation rest there.
+        const unsigned int hold = euler ? 1 : 0;
+
+        struct Motion
+        {
+            std::size_t from, to;
+            unsigned int steps;
+        };
+        std::vector<Motion> motions;
+        unsigned int total = 0;
+        std::size_t from = 0;
+        for (std::size_t w = 1; w < count; ++w)
+        {
+            double longest = 0.0;
+            for (unsigned int i = 0; i < n; ++i)
+                longest = std::max(longest, motionLength(path.getState(from), path.getState(w), i));
+            if (longest == 0.0)
+                continue;
+            motions.push_back({from, w, std::max(2u, stepsForLength(longest))});
+            total += motions.back().steps + hold;
+            from = w;
+        }
+
+        Trajectory trajectory(std::max(total, 2u), timeStep_, inertia_, model_);
+        const auto *first = path.getState(0);
+        for (unsigned int k = 0; k <= trajectory.numSteps(); ++k)
+            for (unsigned int i = 0; i < n; ++i)
+            {
+                trajectory.at(k, i).position = space_->getPosition(first, i);
+                trajectory.at(k, i).attitude = space_->getAttitude(first, i);
+            }
+
+        ompl::base::State *state = space_->allocState();
+        unsigned int k = 0;
+        for (const Motion &m : motions)
+        {
+            const RestToRest profile = restToRest(m.steps);
+            const auto *a = path.getState(m.from), *b = path.getState(m.to);
+            if (euler)
+            {
+                for (unsigned int j = 0; j <= m.steps; ++j)
+                {
+                    space_->interpolate(a, b, profile.fraction[j], state);
+                    for (unsigned int i = 0; i < n; ++i)
+                    {
+                        trajectory.at(k + hold + j, i).position = space_->getPosition(state, i);
+                        trajectory.at(k + hold + j, i).attitude = space_->getAttitude(state, i);
+                    }
+                }
+            }
+            else
+            {
+                for (unsigned int i = 0; i < n; ++i)
+                {
+                    const Eigen::Vector3d dr = space_->getPosition(b, i) - space_->getPosition(a, i);
+                    // The shortest-arc body-frame turn q(w-1)^-1 q(w), as the space's slerp takes it:
+                    // slerp(q0, q1, f) = q0 * exp(f theta u / 2), about the fixed body axis u.
+                    Eigen::Quaterniond turn =
+                        space_->getAttitude(a, i).conjugate() * space_->getAttitude(b, i);
+                    if (turn.w() < 0.0)
+                        turn.coeffs() = -turn.coeffs();
+                    const double sine = turn.vec().norm();
+                    const Eigen::Vector3d axisAngle =
+                        sine > 0.0 ? Eigen::Vector3d(2.0 * std::atan2(sine, turn.w()) / sine * turn.vec())
+                                   : Eigen::Vector3d::Zero();
+                    const Eigen::Matrix3d &inertia = inertia_[i];
+                    for (unsigned int j = 0; j < m.steps; ++j)
+                    {
+                        const double accel = profile.acceleration[j];
+                        const Eigen::Vector3d middle =
+                            (profile.speed[j] + 0.5 * accel * timeStep_) * axisAngle;
+                        SpacecraftSample &s = trajectory.at(k + j, i);
+                        s.force = accel * dr;
+                        // Euler's equation (2.8) along w = f-dot theta u. The gyroscopic term is exactly
+                        // zero for a spherical inertia (w parallel to J w, also in floating point), so
+                        // the one formula is exact there and a mid-step estimate otherwise.
+                        s.torque = inertia * (accel * axisAngle) + middle.cross(inertia * middle);
+                    }
+                }
+            }
+            k += hold + m.steps;
+        }
+        space_->freeState(state);
+        trajectory.rebuild();
+        return trajectory;
     }
 
     double TimeParameterization::fraction(unsigned int k, unsigned int steps) const

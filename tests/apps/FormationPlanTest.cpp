@@ -1,5 +1,6 @@
 // formation-plan end to end: it solves the default scenario and its written path re-verifies with
-// the certified motion validator; bad inputs exit with code 2, their message and no output.
+// the certified motion validator; bad inputs exit with code 2, their message and no output; a verified
+// path keeps its summary fields when no trajectory passes its check.
 #include "ompl_formation/spaces/FormationSetup.h"
 #include "ompl_formation/spaces/ScenarioLoader.h"
 
@@ -185,4 +186,56 @@ TEST_CASE("formation-plan exits 1 when the time limit is too short", "[apps]")
     CHECK(r.code == 1);
     CHECK(fs::exists(dir / "summary.json"));
     CHECK_FALSE(fs::exists(dir / "path.csv"));
+}
+
+TEST_CASE("formation-plan --smoother none writes the plan itself, timed on its direct motions", "[apps]")
+{
+    const fs::path dir = freshDir("none");
+    const Run r = run(scenarioPath("simple_maneuver") + " --smoother none --out " + dir.string(), dir);
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    CHECK(r.err.find("on its direct motions") != std::string::npos);
+    CHECK(r.err.find("/{path.csv,path.json,trajectory.csv,trajectory.json,summary.json}") !=
+          std::string::npos);
+    CHECK(fs::exists(dir / "trajectory.csv"));
+    CHECK(fs::exists(dir / "trajectory.json"));
+    const std::string summary = readText(dir / "summary.json");
+    CHECK(summary.find("\"smoother\": \"none\"") != std::string::npos);
+    CHECK(summary.find("\"dynamics\": \"zoh\"") != std::string::npos);
+    CHECK(summary.find("\"trajectory_feasible\": true") != std::string::npos);
+    CHECK(summary.find("\"verified\": true") != std::string::npos);
+}
+
+TEST_CASE("formation-plan keeps the verified path's summary when no trajectory passes its check", "[apps]")
+{
+    // A strongly non-spherical body turning 170 deg in a few 2 s steps: computeOnPath holds the
+    // gyroscopic torque at its mid-step value, so the propagated attitude misses the goal and the
+    // trajectory check fails, while the planned path itself is valid.
+    const fs::path dir = freshDir("no_trajectory");
+    const fs::path scenario = dir / "gyroscopic.yaml";
+    std::ofstream(scenario)
+        << "name: gyroscopic\ndescription: x\nseed_reference: x\n"
+           "workspace: {lower: [-5, -5, -5], upper: [5, 5, 5]}\ninertia: [1, 4, 16]\n"
+           "spacecraft:\n  - name: a\n    start: {position: [0, 0, 0]}\n"
+           "    goal: {position: [1, 0, 0], attitude: {axis: [1, 1, 1], angle_deg: 170}}\n"
+           "smoother: {time_step: 2.0}\n";
+    const fs::path out = dir / "out";
+    const Run r = run(scenario.string() + " --smoother none --out " + out.string(), dir);
+    INFO(r.err);
+    CHECK(r.code == 1);
+    CHECK(r.err.find("path re-verified") != std::string::npos);
+    CHECK(r.err.find("not solved; wrote " + out.string() +
+                     "/{path.csv,path.json,summary.json}; no trajectory "
+                     "file was written") != std::string::npos);
+    CHECK(fs::exists(out / "path.csv"));
+    CHECK(fs::exists(out / "path.json"));
+    CHECK_FALSE(fs::exists(out / "trajectory.csv"));
+    CHECK_FALSE(fs::exists(out / "trajectory.json"));
+    const std::string summary = readText(out / "summary.json");
+    CHECK(summary.find("\"solved\": false") != std::string::npos);
+    CHECK(summary.find("\"verified\": true") != std::string::npos);
+    CHECK(summary.find("\"num_waypoints\": 0") == std::string::npos);
+    CHECK(summary.find("\"path_length\": null") == std::string::npos);
+    CHECK(summary.find("\"trajectory_feasible\": false") != std::string::npos);
+    CHECK(summary.find("\"dynamics\": \"zoh\"") != std::string::npos);
 }

@@ -6,6 +6,7 @@
 #include "ompl_formation/smoothing/TrajectoryVerifier.h"
 #include "ompl_formation/smoothing/TrajectoryWriter.h"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <sstream>
@@ -17,6 +18,35 @@ namespace ompl_formation::apps
     {
         /** Dynamics residual accepted for the unsmoothed plan, as the smoothers' default acceptance. */
         constexpr double dynamicsTolerance = 1e-6;
+
+        /** Largest residual of \a trajectory's states against its own model's step from the previous
+            state and inputs (norms of the position, velocity and rate errors, eigen-axis angle of the
+            attitude error); writes where it is attained into \a where. TrajectoryVerifier (not edited
+            here) measures Eqs. 2.19-2.21, the Euler map, whatever the model, so a zoh trajectory would
+            fail it by its exact motion; until the verifier follows the model, this is the residual
+            taken for zoh. */
+        double modelResidual(const Trajectory &trajectory, std::string &where)
+        {
+            double worst = 0.0;
+            SpacecraftSample next;
+            for (unsigned int i = 0; i < trajectory.numSpacecraft(); ++i)
+                for (unsigned int k = 0; k < trajectory.numSteps(); ++k)
+                {
+                    trajectory.model().step(trajectory.inertia(i), trajectory.at(k, i), trajectory.timeStep(),
+                                            next);
+                    const SpacecraftSample &b = trajectory.at(k + 1, i);
+                    const double error =
+                        std::max({(next.position - b.position).norm(), (next.velocity - b.velocity).norm(),
+                                  (next.rate - b.rate).norm(), next.attitude.angularDistance(b.attitude)});
+                    if (error > worst || k + i == 0)
+                    {
+                        worst = error;
+                        where = trajectory.model().name() + " step sc " + std::to_string(i) + " step " +
+                                std::to_string(k);
+                    }
+                }
+            return worst;
+        }
 
         /** Sets \a smoother's decomposition from \a choice ("joint", "spacecraft", or "" for its default)
             and writes back into \a choice the one it uses for \a numSpacecraft. */
@@ -67,10 +97,17 @@ namespace ompl_formation::apps
         TimeParameterization parameterization(setup.getFormationSpace());
         parameterization.configure(setup.getScenario());
         parameterization.setProfile(TimeParameterization::profileFor(cost_));
-        const Trajectory initial = parameterization.compute(path);
+        dynamics_ = parameterization.getDynamics()->name();
+        // Without a smoother the plan itself is the answer, flown exactly on its certified motions; a
+        // smoother starts from the parameterization of the whole path instead (one rest to rest).
+        const bool onPath = smoother_ == "none";
+        const Trajectory initial =
+            onPath ? parameterization.computeOnPath(path) : parameterization.compute(path);
         std::ostringstream what;
-        what << "time-parameterized the plan: " << initial.numSteps() << " steps of " << initial.timeStep()
-             << " s";
+        what << "time-parameterized the plan"
+             << (onPath ? " on its direct motions (rest at every waypoint)" : "") << ": "
+             << initial.numSteps() << " steps of " << initial.timeStep() << " s, " << dynamics_
+             << " dynamics";
         log(what.str());
         SmoothingResult result;
         if (smoother_ == "none")
@@ -82,7 +119,11 @@ namespace ompl_formation::apps
             result.cost = cost_;
             result.costBefore = result.costAfter = SmoothingCost::evaluate(initial, cost_);
             result.costLowerBound = SmoothingCost::lowerBound(initial, cost_);
-            result.verification = result.initialVerification = verifier.verify(initial);
+            result.verification = verifier.verify(initial);
+            if (initial.model().type() != Scenario::Dynamics::Euler)
+                result.verification.maxDynamicsResidual =
+                    modelResidual(initial, result.verification.worstResidual);
+            result.initialVerification = result.verification;
             result.feasible = result.verification.ok(dynamicsTolerance);
             result.minMarginFine = result.verification.minMarginFine;
             result.maxDynamicsResidual = result.verification.maxDynamicsResidual;
@@ -118,14 +159,15 @@ namespace ompl_formation::apps
         std::ostringstream done;
         done << smoother_ << ": cost " << result.costBefore << " -> " << result.costAfter << " (lower bound "
              << result.costLowerBound << ") in " << result.smoothingTimeS << " s; min margin at 10x "
-             << result.minMarginFine << ", max dynamics residual " << result.maxDynamicsResidual;
+             << result.minMarginFine << ", max dynamics residual " << result.maxDynamicsResidual
+             << ", max boundary error " << result.verification.maxBoundaryError;
         log(done.str());
         if (!result.fallback.empty())
             log("fallback: " + result.fallback);
         result_ = result;
         if (!result.feasible)
         {
-            log("no trajectory passed the verification; none is written");
+            log("no trajectory passed the verification; no trajectory file is written");
             return false;
         }
         TrajectoryWriter(setup).write(dir, result.trajectory, &result, smoother_);
@@ -139,6 +181,10 @@ namespace ompl_formation::apps
             json.null("decomposition");
         else
             json.field("decomposition", decomposition_);
+        if (dynamics_.empty())
+            json.null("dynamics");
+        else
+            json.field("dynamics", dynamics_);
         if (!result_)
         {
             json.null("smoothing_time_s").null("cost_before").null("cost_after").null("cost_lower_bound");
