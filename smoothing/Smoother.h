@@ -46,7 +46,7 @@ namespace ompl_formation
         /** \brief See setProgressCallback(). */
         const SmootherProgress &getProgressCallback() const { return progress_; }
 
-        /** \brief Largest accepted dynamics residual, boundary error and bounds excursion; default 1e-3. */
+        /** \brief Largest accepted dynamics residual, boundary error and bounds excursion; default 1e-6 (a trajectory is the motion its inputs produce to integrator accuracy). */
         void setAcceptanceTolerance(double tolerance);
         /** \brief See setAcceptanceTolerance(). */
         double getAcceptanceTolerance() const { return tolerance_; }
@@ -94,7 +94,7 @@ namespace ompl_formation
         TrajectoryVerifier verifier_;
         CostType cost_{CostType::L1};
         SmootherProgress progress_;
-        double tolerance_{1e-3};
+        double tolerance_{1e-6};
         Scenario scenario_;
         unsigned int marginRetries_{2};
     };

@@ -34,10 +34,11 @@ namespace ompl_formation
             and end configurations as \a trajectory, rest to rest, whatever the path constraints
             (they only raise the cost). Per spacecraft, with D = r(K) - r(0), theta the eigen-axis angle
             from q(0) to q(K), and velocity slots k = 1..K-1 (r(1) = r(0), r-dot(K) = 0):
-            - L1: 2 |D|_1 / ((K-1) dt) for the translation, plus 4 j sin(theta / (2 (K-1))) / dt for the
-              rotation when J = j I;
-            - quadratic: 12 |D|^2 / (dt^3 K (K^2 - 1)) for the translation, plus
-              12 j^2 (2 sin(theta/2))^2 / (dt^3 K (K^2 - 1)) for the rotation when J = j I.
+            - L1: 2 |D|_1 / ((K-1) dt) for the translation, plus for the rotation when J = j I
+              2 j theta / ((K-1) dt) under ZohDynamics, 4 j sin(theta / (2 (K-1))) / dt under EulerDynamics;
+            - quadratic: 12 |D|^2 / (dt^3 K (K^2 - 1)) for the translation, plus for the rotation when
+              J = j I 12 j^2 theta^2 / (dt^3 K (K^2 - 1)) (zoh) or 12 j^2 (2 sin(theta/2))^2 / (...) (euler).
+            The same bounds hold for both models' translations (under zoh D = dt sum_{k=1..K-1} v(k) too).
             The translation terms are attained by straight lines (constant speed for L1, parabolic
             speed for the quadratic cost); derivation in docs/smoothing.md. Rotation terms are dropped
             (bound stays valid) when J is not a multiple of the identity. */

@@ -29,8 +29,11 @@ namespace ompl_formation
         double smoothingTimeS{0.0};
         /** \brief Optimizer iterations. */
         int iterations{0};
-        /** \brief verification.minMarginFine of the returned trajectory. */
+        /** \brief verification.minMarginFine of the returned trajectory (a sample). */
         double minMarginFine{0.0};
+        /** \brief verification.minMarginCertified of the returned trajectory: a proven lower bound of
+            the true margin over its continuous motion. */
+        double minMarginCertified{0.0};
         /** \brief verification.maxDynamicsResidual of the returned trajectory. */
         double maxDynamicsResidual{0.0};
         /** \brief Full check of the returned trajectory. */

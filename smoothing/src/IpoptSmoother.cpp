@@ -462,7 +462,7 @@ namespace ompl_formation
                 current.iterations += move.iterations;
                 timedOut = session.expired();
                 const double moved = SmoothingCost::evaluate(move.trajectory, getCostType());
-                if (moved < cost && local[i].verify(move.trajectory).minMarginFine >= 0.0)
+                if (moved < cost && local[i].verify(move.trajectory).minMarginCertified >= 0.0)
                 {
                     current.trajectory = std::move(move.trajectory);
                     cost = moved;

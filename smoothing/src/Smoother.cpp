@@ -66,14 +66,14 @@ namespace ompl_formation
             if (!candidate)
                 break;
             check = verifier_.verify(candidate->trajectory);
-            if (check->minMarginFine >= 0.0 || attempt >= marginRetries_)
+            if (check->minMarginCertified >= 0.0 || attempt >= marginRetries_)
                 break;
             Scenario tightened = scenario_;
             tightened.safetyMargin = std::min(0.5, std::max(0.01, 2.0 * scenario_.safetyMargin) *
                                                        std::pow(2.0, static_cast<double>(attempt)));
             constraints_ = tightened.buildConstraints();
             std::ostringstream note;
-            note << (retries.empty() ? "" : "; ") << "margin " << check->minMarginFine
+            note << (retries.empty() ? "" : "; ") << "certified margin " << check->minMarginCertified
                  << " between points: re-solved with safety margin " << tightened.safetyMargin;
             retries += note.str();
         }
@@ -95,13 +95,13 @@ namespace ompl_formation
                 useCandidate = true;
             else if (!ok && !initialOk)
             {
-                useCandidate = check->minMarginFine >= result.initialVerification.minMarginFine;
+                useCandidate = check->minMarginCertified >= result.initialVerification.minMarginCertified;
                 why << "neither the optimized nor the initial trajectory passes verification (min margin "
-                    << check->minMarginFine << " vs " << result.initialVerification.minMarginFine
+                    << check->minMarginCertified << " vs " << result.initialVerification.minMarginCertified
                     << "); returned the " << (useCandidate ? "optimized" : "initial") << " one";
             }
             else if (!ok)
-                why << "the optimized trajectory fails verification (min margin " << check->minMarginFine
+                why << "the optimized trajectory fails verification (certified margin " << check->minMarginCertified
                     << ", dynamics residual " << check->maxDynamicsResidual << ", boundary error "
                     << check->maxBoundaryError << "); returned the initial trajectory";
             else
@@ -131,6 +131,7 @@ namespace ompl_formation
             result.fallback = retries + (result.fallback.empty() ? "" : "; ") + result.fallback;
         result.costAfter = SmoothingCost::evaluate(result.trajectory, cost_);
         result.minMarginFine = result.verification.minMarginFine;
+        result.minMarginCertified = result.verification.minMarginCertified;
         result.maxDynamicsResidual = result.verification.maxDynamicsResidual;
         result.feasible = result.verification.ok(tolerance_);
         result.smoothingTimeS =

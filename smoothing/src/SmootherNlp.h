@@ -248,11 +248,11 @@ namespace ompl_formation
         /** Per constraint with a row: the codes 7 i + c of the free coordinates its gradient uses. */
         std::vector<std::vector<unsigned int>> constraintCoordinates_;
         unsigned int numSpacecraft_, numFree_, numSteps_;
+        double dt_;
         /** Whether the trajectory's model is ZohDynamics, its integrator, and the layout's stride. */
         bool zoh_;
         HeldInputDynamics integrator_;
         unsigned int stride_, firstFree_;
-        double dt_;
         std::size_t splitBase_, numVariables_{0}, numRows_{0};
         /** The model rows come first: |q|^2 = 1 (Euler) or the step defects (zoh). */
         std::size_t modelRows_{0};

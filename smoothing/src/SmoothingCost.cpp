@@ -48,11 +48,16 @@ namespace ompl_formation
             const Eigen::Matrix3d &j = trajectory.inertia(i);
             const double scalar = j.trace() / 3.0;
             const bool isotropic = (j - scalar * Eigen::Matrix3d::Identity()).norm() <= 1e-12 * scalar;
+            // The turn enters as the distance does: under held torques (zoh) the body rate is piecewise
+            // linear, so theta <= integral |w| <= dt sum_{k=1..K-1} |w(k)|; under Euler's map a step of
+            // rate w turns by 2 atan(|w| dt / 2), hence the sine and the chord.
+            const bool zoh = trajectory.model().type() == Scenario::Dynamics::Zoh;
             if (type == CostType::L1)
             {
                 bound += 2.0 * d.lpNorm<1>() / ((steps - 1.0) * dt);
                 if (isotropic)
-                    bound += 4.0 * scalar * std::sin(theta / (2.0 * (steps - 1.0))) / dt;
+                    bound += zoh ? 2.0 * scalar * theta / ((steps - 1.0) * dt)
+                                 : 4.0 * scalar * std::sin(theta / (2.0 * (steps - 1.0))) / dt;
             }
             else
             {
@@ -60,8 +65,8 @@ namespace ompl_formation
                 bound += 12.0 * d.squaredNorm() / denominator;
                 if (isotropic)
                 {
-                    const double chord = 2.0 * std::sin(0.5 * theta);
-                    bound += 12.0 * scalar * scalar * chord * chord / denominator;
+                    const double turn = zoh ? theta : 2.0 * std::sin(0.5 * theta);
+                    bound += 12.0 * scalar * scalar * turn * turn / denominator;
                 }
             }
         }

@@ -142,14 +142,16 @@ TEST_CASE(
                                      });
     INFO(r.status << ": " << r.fallback);
     CHECK(r.feasible);
-    CHECK(r.minMarginFine >= 0.0);
+    CHECK(r.minMarginCertified >= 0.0);
     CHECK(r.costAfter < r.costBefore);
     double moved = 0.0;
     for (unsigned int k = 2; k < initial.numSteps(); ++k)
         for (unsigned int i = 0; i < initial.numSpacecraft(); ++i)
             moved = std::max(
                 moved, (r.trajectory.at(k, i).position - initial.at(k, i).position).cwiseAbs().maxCoeff());
-    CHECK(moved <= box * (1.0 + 1e-6));
+    // The returned states are the propagation of the NLP's inputs (zoh), which meet its defect rows to
+    // Ipopt's tolerance: 1e-6 of slack on top of the box.
+    CHECK(moved <= box + 1e-6);
     CHECK(moved >= 0.5 * box);  // the box was the binding limit: one round cannot reach the optimum
 }
 

@@ -21,6 +21,12 @@ namespace
         return true;
     }();
 
+    /** The scenario \a name with the seed's Euler model, the one the SLP smoother's LPs linearize. */
+    Scenario eulerScenario(const std::string &name)
+    {
+        return smoothing_test::scenario(name, Scenario::Dynamics::Euler);
+    }
+
     Trajectory discretize(const FormationSetup &setup, const ompl::geometric::PathGeometric &path,
                           TimeParameterization::Profile profile)
     {
@@ -43,7 +49,7 @@ namespace
 TEST_CASE("SLP: Example A, L1 cost reaches the L1 lower bound", "[smoothing]")
 {
     // K = 40, dt = 1: bound 2 |D|_1 / (K-1) + 4 sin(theta / (2 (K-1))) with |D|_1 = 60, theta = pi/2.
-    FormationSetup setup(smoothing_test::scenario("example_a"));
+    FormationSetup setup(eulerScenario("example_a"));
     SlpSmoother slp(setup);
     int calls = 0;
     slp.setProgressCallback([&](int, double, double) { ++calls; });
@@ -59,7 +65,7 @@ TEST_CASE("SLP: Example A, L1 cost reaches the L1 lower bound", "[smoothing]")
 
 TEST_CASE("SLP: simple maneuver stays out of the sun cone and gets cheaper, both LP methods", "[smoothing]")
 {
-    FormationSetup setup(smoothing_test::scenario("simple_maneuver"));
+    FormationSetup setup(eulerScenario("simple_maneuver"));
     const Trajectory initial = discretize(setup, smoothing_test::simpleManeuverPath(setup),
                                           TimeParameterization::Profile::ConstantSpeed);
     for (const auto method : {SlpSmoother::LpMethod::Simplex, SlpSmoother::LpMethod::InteriorPoint})
@@ -78,7 +84,7 @@ TEST_CASE("SLP: simple maneuver stays out of the sun cone and gets cheaper, both
 
 TEST_CASE("SLP: per spacecraft (seed) and joint LPs on the coupled maneuver", "[smoothing]")
 {
-    FormationSetup setup(smoothing_test::scenario("coupled_maneuver"));
+    FormationSetup setup(eulerScenario("coupled_maneuver"));
     const Trajectory initial = plannedStart(setup);
     for (const auto d : {SlpSmoother::Decomposition::PerSpacecraft, SlpSmoother::Decomposition::Joint})
     {
@@ -100,7 +106,7 @@ TEST_CASE("SLP: star_rotation_8 reaches Ipopt's cost (no step costs more than st
     // The rotating ring members' torque Jacobians hold round-off entries of 1e-18. Loaded into GLPK
     // they spoiled its scaling, and its "optimal" steps violated rows by half the trust region and
     // cost more than dx = 0, so SLP stopped after two sweeps at 8.80 against Ipopt's 8.41.
-    FormationSetup setup(smoothing_test::scenario("star_rotation_8"));
+    FormationSetup setup(eulerScenario("star_rotation_8"));
     const Trajectory initial = plannedStart(setup);
     SlpSmoother slp(setup);
     const SmoothingResult r = slp.smooth(initial);
@@ -110,4 +116,15 @@ TEST_CASE("SLP: star_rotation_8 reaches Ipopt's cost (no step costs more than st
     CHECK(reference.feasible);
     CHECK(r.costAfter < 0.97 * r.costBefore);
     CHECK(r.costAfter <= 1.01 * reference.costAfter);
+}
+
+TEST_CASE("SLP smoother: refuses a zoh trajectory with a message naming the model", "[smoothing]")
+{
+    FormationSetup setup(smoothing_test::scenario("example_a"));
+    SlpSmoother slp(setup);
+    TimeParameterization tp(setup.getFormationSpace());
+    tp.configure(setup.getScenario());
+    const SmoothingResult r = slp.smooth(tp.compute(smoothing_test::path(setup)));
+    CHECK(r.fallback.find("zoh") != std::string::npos);
+    CHECK(r.status == "slp: exception");
 }

@@ -22,6 +22,14 @@ namespace smoothing_test
                                                     ".yaml");
     }
 
+    /** The scenario \a name with the dynamics model \a dynamics instead of the file's. */
+    inline ompl_formation::Scenario scenario(const std::string &name, ompl_formation::Scenario::Dynamics dynamics)
+    {
+        ompl_formation::Scenario s = scenario(name);
+        s.dynamics = dynamics;
+        return s;
+    }
+
     /** The path start -> via... -> goal; each via point lists (position, attitude) per spacecraft. */
     inline ompl::geometric::PathGeometric path(
         const ompl_formation::FormationSetup &setup,

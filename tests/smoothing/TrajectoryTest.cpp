@@ -25,8 +25,9 @@ namespace
 
 TEST_CASE("Straight line of Example A: profiles attain the translation bounds", "[smoothing]")
 {
-    // Example A (seed 2.4.2): D = [30, 20, 10], 90 deg about z; the scenario's T = 40, dt = 1.
-    const Scenario scenario = smoothing_test::scenario("example_a");
+    // Example A (seed 2.4.2): D = [30, 20, 10], 90 deg about z; the scenario's T = 40, dt = 1; the
+    // seed's Euler model, whose discrete optima these profiles are.
+    const Scenario scenario = smoothing_test::scenario("example_a", Scenario::Dynamics::Euler);
     FormationSetup setup(scenario);
     TimeParameterization tp(setup.getFormationSpace());
     tp.configure(scenario);
@@ -95,9 +96,36 @@ TEST_CASE("Default number of steps: max(10, ceil(L / (v dt)))", "[smoothing]")
     CHECK_THROWS_AS(Trajectory(5, 1.0, {-Eigen::Matrix3d::Identity()}, DynamicsModel::create(Scenario::Dynamics::Euler)), std::invalid_argument);
 }
 
-TEST_CASE("Verifier: dynamics residuals, boundary errors and fine margins", "[smoothing]")
+TEST_CASE("Straight line of Example A under zoh: at rest at the goal, the motion of its inputs", "[smoothing]")
 {
     const Scenario scenario = smoothing_test::scenario("example_a");
+    REQUIRE(scenario.dynamics == Scenario::Dynamics::Zoh);
+    FormationSetup setup(scenario);
+    TimeParameterization tp(setup.getFormationSpace());
+    tp.configure(scenario);
+    const double k = 40.0, theta = M_PI / 2.0;
+    for (const auto profile : {TimeParameterization::Profile::ConstantSpeed, TimeParameterization::Profile::ParabolicSpeed})
+    {
+        tp.setProfile(profile);
+        const Trajectory t = tp.compute(smoothing_test::path(setup));
+        CHECK(t.model().name() == "zoh");
+        const TrajectoryVerification v = TrajectoryVerifier(setup).verify(t);
+        CHECK(v.maxDynamicsResidual < 1e-12);
+        CHECK(v.maxBoundaryError < 1e-12);
+        // The held-input bounds: 2 |D|_1 / ((K-1) dt) + 2 J theta / ((K-1) dt), the same argument for the
+        // angle as for a distance (docs/smoothing.md); the constant-speed translation attains its part.
+        CHECK(SmoothingCost::lowerBound(t, CostType::L1) == Approx(2.0 * (60.0 + theta) / (k - 1.0)).epsilon(1e-12));
+        CHECK(SmoothingCost::lowerBound(t, CostType::Quadratic) ==
+              Approx(12.0 * (1400.0 + theta * theta) / (k * (k * k - 1.0))).epsilon(1e-12));
+        CHECK(SmoothingCost::evaluate(t, CostType::L1) >= SmoothingCost::lowerBound(t, CostType::L1));
+        if (profile == TimeParameterization::Profile::ConstantSpeed)
+            CHECK(translationCost(t, CostType::L1) == Approx(2.0 * 60.0 / (k - 1.0)).epsilon(1e-9));
+    }
+}
+
+TEST_CASE("Verifier: dynamics residuals, boundary errors and fine margins", "[smoothing]")
+{
+    const Scenario scenario = smoothing_test::scenario("example_a", Scenario::Dynamics::Euler);
     FormationSetup setup(scenario);
     TimeParameterization tp(setup.getFormationSpace());
     tp.configure(scenario);
@@ -116,14 +144,14 @@ TEST_CASE("Verifier: dynamics residuals, boundary errors and fine margins", "[sm
     t.at(5, 0).force.x() += 0.1;  // inconsistent with the velocities: Eq. 2.19 off by dt * 0.1
     const TrajectoryVerification bad = verifier.verify(t);
     CHECK(bad.maxDynamicsResidual == Approx(0.1).epsilon(1e-9));
-    CHECK(bad.worstResidual == "Eq. 2.19 (r-dot) sc 0 step 5");
+    CHECK(bad.worstResidual == "euler step (velocity) sc 0 step 5");
     t.rebuild();
     // A wrong rate at step 7: Eq. 2.20 from step 6 off by 0.2, Eq. 2.21 at step 7 by
     // dt/2 |Q(q) [0.2, 0, 0, 0]| = 0.1.
     t.at(7, 0).rate.x() += 0.2;
     const TrajectoryVerification badRate = verifier.verify(t);
     CHECK(badRate.maxDynamicsResidual == Approx(0.2).epsilon(1e-9));
-    CHECK(badRate.worstResidual == "Eq. 2.20 sc 0 step 6");
+    CHECK(badRate.worstResidual == "euler step (rate) sc 0 step 6");
     t.rebuild();
     t.at(40, 0).position.x() += 0.5;
     t.rebuild();
@@ -132,7 +160,7 @@ TEST_CASE("Verifier: dynamics residuals, boundary errors and fine margins", "[sm
 
 TEST_CASE("Verifier sub-samples the true constraints of the simple maneuver", "[smoothing]")
 {
-    const Scenario scenario = smoothing_test::scenario("simple_maneuver");
+    const Scenario scenario = smoothing_test::scenario("simple_maneuver", Scenario::Dynamics::Euler);
     FormationSetup setup(scenario);
     const auto path = smoothing_test::simpleManeuverPath(setup);
     REQUIRE(setup.verifyPath(path).valid);

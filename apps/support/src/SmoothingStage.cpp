@@ -19,35 +19,6 @@ namespace ompl_formation::apps
         /** Dynamics residual accepted for the unsmoothed plan, as the smoothers' default acceptance. */
         constexpr double dynamicsTolerance = 1e-6;
 
-        /** Largest residual of \a trajectory's states against its own model's step from the previous
-            state and inputs (norms of the position, velocity and rate errors, eigen-axis angle of the
-            attitude error); writes where it is attained into \a where. TrajectoryVerifier (not edited
-            here) measures Eqs. 2.19-2.21, the Euler map, whatever the model, so a zoh trajectory would
-            fail it by its exact motion; until the verifier follows the model, this is the residual
-            taken for zoh. */
-        double modelResidual(const Trajectory &trajectory, std::string &where)
-        {
-            double worst = 0.0;
-            SpacecraftSample next;
-            for (unsigned int i = 0; i < trajectory.numSpacecraft(); ++i)
-                for (unsigned int k = 0; k < trajectory.numSteps(); ++k)
-                {
-                    trajectory.model().step(trajectory.inertia(i), trajectory.at(k, i), trajectory.timeStep(),
-                                            next);
-                    const SpacecraftSample &b = trajectory.at(k + 1, i);
-                    const double error =
-                        std::max({(next.position - b.position).norm(), (next.velocity - b.velocity).norm(),
-                                  (next.rate - b.rate).norm(), next.attitude.angularDistance(b.attitude)});
-                    if (error > worst || k + i == 0)
-                    {
-                        worst = error;
-                        where = trajectory.model().name() + " step sc " + std::to_string(i) + " step " +
-                                std::to_string(k);
-                    }
-                }
-            return worst;
-        }
-
         /** Sets \a smoother's decomposition from \a choice ("joint", "spacecraft", or "" for its default)
             and writes back into \a choice the one it uses for \a numSpacecraft. */
         std::unique_ptr<Smoother> withDecomposition(std::unique_ptr<SlpSmoother> smoother,
@@ -120,12 +91,10 @@ namespace ompl_formation::apps
             result.costBefore = result.costAfter = SmoothingCost::evaluate(initial, cost_);
             result.costLowerBound = SmoothingCost::lowerBound(initial, cost_);
             result.verification = verifier.verify(initial);
-            if (initial.model().type() != Scenario::Dynamics::Euler)
-                result.verification.maxDynamicsResidual =
-                    modelResidual(initial, result.verification.worstResidual);
             result.initialVerification = result.verification;
             result.feasible = result.verification.ok(dynamicsTolerance);
             result.minMarginFine = result.verification.minMarginFine;
+            result.minMarginCertified = result.verification.minMarginCertified;
             result.maxDynamicsResidual = result.verification.maxDynamicsResidual;
             result.status = "none";
             result.smoothingTimeS =
@@ -134,6 +103,10 @@ namespace ompl_formation::apps
         else
         {
             std::unique_ptr<Smoother> smoother;
+            if (smoother_ == "slp" && initial.model().type() != Scenario::Dynamics::Euler)
+                throw std::invalid_argument("--smoother slp needs 'dynamics: euler' in " + setup.getScenario().file +
+                                            ": its LPs linearize the seed's Euler map (Eqs. 2.19-2.25), not the " +
+                                            initial.model().name() + " model");
             if (smoother_ == "slp")
                 smoother = withDecomposition(std::make_unique<SlpSmoother>(setup), decomposition_,
                                              initial.numSpacecraft());
@@ -188,7 +161,7 @@ namespace ompl_formation::apps
         if (!result_)
         {
             json.null("smoothing_time_s").null("cost_before").null("cost_after").null("cost_lower_bound");
-            json.null("min_margin_fine").null("max_dynamics_residual").null("smoother_status");
+            json.null("min_margin_fine").null("min_margin_certified").null("max_dynamics_residual").null("smoother_status");
             return;
         }
         const SmoothingResult &r = *result_;
@@ -197,6 +170,7 @@ namespace ompl_formation::apps
             .field("cost_after", r.costAfter)
             .field("cost_lower_bound", r.costLowerBound)
             .field("min_margin_fine", r.minMarginFine)
+            .field("min_margin_certified", r.minMarginCertified)
             .field("max_dynamics_residual", r.maxDynamicsResidual)
             .field("smoother_status", r.status)
             .field("smoother_fallback", r.fallback)
