@@ -1,19 +1,25 @@
 // The smoother's feasibility contract (issue 4): whatever the optimizer does, smooth() returns a
-// trajectory that passes the 10x check (true constraints on 10 sub-samples per step, dynamics, ends),
-// never costs more than its input, and says which fallback happened.
+// trajectory that passes the check (true constraints certified between the points, the dynamics of its
+// model, ends), never costs more than its input, and says which fallback happened. The Ipopt results
+// (zoh, the default) are written and re-integrated independently (Reintegration.h); the SLP smoother runs
+// on the seed's Euler model, which its LPs linearize.
 //
 // Scenarios: every formation file of scenarios/ with at most 4 spacecraft, plus crossing_8 (the
 // 16/32/64-spacecraft ones take too long for ctest on 2 cores; benchmarks/SmootherBenchmark.cpp covers
 // them, docs/smoothing.md "Results").
+#include "Reintegration.h"
 #include "SmoothingTestSupport.h"
 
 #include "ompl_formation/smoothing/IpoptSmoother.h"
 #include "ompl_formation/smoothing/SlpSmoother.h"
 #include "ompl_formation/smoothing/TimeParameterization.h"
+#include "ompl_formation/smoothing/TrajectoryWriter.h"
 
 #include <ompl/util/RandomNumbers.h>
 
 #include <catch2/catch.hpp>
+
+#include <filesystem>
 
 using namespace ompl_formation;
 
@@ -36,10 +42,10 @@ namespace
 
     void checkContract(const SmoothingResult &r)
     {
-        CHECK(r.initialVerification.minMarginFine >= 0.0);  // the plan is feasible between its points
         CHECK(r.feasible);
-        CHECK(r.minMarginFine >= 0.0);
-        CHECK(r.verification.ok(1e-3));
+        CHECK(r.minMarginCertified >= 0.0);
+        CHECK(r.minMarginFine >= r.minMarginCertified);
+        CHECK(r.verification.ok(1e-6));
         CHECK(r.costAfter <= r.costBefore * (1.0 + 1e-6));
         CHECK(r.costAfter >= r.costLowerBound * (1.0 - 1e-6));
     }
@@ -59,18 +65,24 @@ TEST_CASE("Every formation scenario: smoothing keeps it feasible at 10x and neve
         FormationSetup setup(scenario);
         const auto path = smoothing_test::planned(setup, 10.0);
         REQUIRE(path.getStateCount() >= 2);
-        const Trajectory initial = discretize(setup, path, CostType::L1);
         IpoptSmoother ipopt(setup);
         ipopt.setTimeLimit(30.0);
-        SlpSmoother slp(setup);
+        const SmoothingResult r = ipopt.smooth(discretize(setup, path, CostType::L1));
+        CHECK(r.verification.maxBoundaryError < 1e-9);
+        checkContract(r);
+        const std::filesystem::path csv = std::filesystem::path(FORMATION_BINARY_DIR) / ("contract_" + name + ".csv");
+        TrajectoryWriter(setup).writeCsv(csv.string(), r.trajectory);
+        const smoothing_test::Reintegration flown =
+            smoothing_test::reintegrate(csv.string(), smoothing_test::expectedOf(scenario));
+        CHECK(flown.maxStateError < 1e-6);
+        CHECK(flown.maxGoalError < 1e-6);
+
+        FormationSetup euler(smoothing_test::scenario(name, Scenario::Dynamics::Euler));
+        SlpSmoother slp(euler);
         slp.setTimeLimit(15.0);
-        for (Smoother *s : {static_cast<Smoother *>(&ipopt), static_cast<Smoother *>(&slp)})
-        {
-            INFO(s->getName());
-            const SmoothingResult r = s->smooth(initial);
-            CHECK(r.verification.maxBoundaryError < 1e-9);
-            checkContract(r);
-        }
+        const SmoothingResult s = slp.smooth(discretize(euler, path, CostType::L1));
+        CHECK(s.verification.maxBoundaryError < 1e-9);
+        checkContract(s);
         ++tested;
     }
     CHECK(tested == 14);  // 13 files with at most 4 spacecraft, plus crossing_8

@@ -70,8 +70,10 @@ TEST_CASE("Example A, L1 cost: reaches the L1 lower bound", "[smoothing]")
     FormationSetup setup(smoothing_test::scenario("example_a"));
     const SmoothingResult r = smooth(setup, smoothing_test::path(setup), CostType::L1, true);
     checkSound(r);
+    // Held inputs (zoh): one push and one stop of the translation and of the 90 deg turn about z at
+    // constant speed attain 2 (|D|_1 + J theta) / ((K-1) dt) (SmoothingCost::lowerBound()).
     const double k = 40.0;
-    const double bound = 2.0 * 60.0 / (k - 1.0) + 4.0 * std::sin(M_PI / (4.0 * (k - 1.0)));
+    const double bound = 2.0 * (60.0 + M_PI / 2.0) / (k - 1.0);
     CHECK(r.costLowerBound == Approx(bound).epsilon(1e-12));
     CHECK(r.costAfter == Approx(bound).epsilon(1e-5));
 }
