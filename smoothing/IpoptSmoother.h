@@ -162,9 +162,9 @@ namespace ompl_formation
         int getHessianHistory() const { return history_; }
 
         /** \brief Ipopt mumps_pivot_order (MUMPS ordering: 0 AMD, 2 AMF, 3 SCOTCH, 4 PORD, 5 METIS, 6 QAMD,
-            7 automatic); default 0 (AMD). Measured (docs/smoothing.md, "Where the time goes"), same
-            iterations and cost: crossing_8 6.7 s with AMD, 13.9 s with PORD, 84 s (earlier code) with
-            Ipopt's default 7; diagonal_to_star_16 (lazy rows) 5.5 s against 8.6 s with PORD. */
+            7 automatic), or -1 (the default) for the ordering measured best for the trajectory's
+            dynamics model: METIS (5) for ZohDynamics' multiple-shooting NLP, AMD (0) for EulerDynamics'
+            (docs/smoothing.md, "Where the time goes"). */
         void setMumpsPivotOrder(int order);
         /** \brief See setMumpsPivotOrder(). */
         int getMumpsPivotOrder() const { return mumpsPivotOrder_; }
@@ -239,7 +239,7 @@ namespace ompl_formation
         int printLevel_{0};
         int history_{20};
         bool exactHessian_{true};
-        int mumpsPivotOrder_{0};
+        int mumpsPivotOrder_{-1};
         int mumpsMemPercent_{20};
         bool retainHeap_{true};
         std::vector<std::pair<std::string, std::string>> stringOptions_;

@@ -129,8 +129,8 @@ namespace ompl_formation
 
     void IpoptSmoother::setMumpsPivotOrder(int order)
     {
-        if (order < 0 || order > 7)
-            throw std::invalid_argument("IpoptSmoother: the MUMPS pivot order must be in 0..7");
+        if (order < -1 || order > 7)
+            throw std::invalid_argument("IpoptSmoother: the MUMPS pivot order must be in -1..7");
         mumpsPivotOrder_ = order;
     }
 
@@ -290,7 +290,8 @@ namespace ompl_formation
         options.SetNumericValue("tol", tolerance_);
         options.SetIntegerValue("acceptable_iter", acceptableIterations_);
         options.SetStringValue("mu_strategy", "adaptive");
-        options.SetIntegerValue("mumps_pivot_order", mumpsPivotOrder_);
+        const bool zoh = initial.model().type() == Scenario::Dynamics::Zoh;
+        options.SetIntegerValue("mumps_pivot_order", mumpsPivotOrder_ >= 0 ? mumpsPivotOrder_ : zoh ? 5 : 0);
         options.SetIntegerValue("mumps_mem_percent", mumpsMemPercent_);
         const auto require = [](bool accepted, const std::string &name)
         {

@@ -96,7 +96,7 @@ namespace ompl_formation
           numSteps_(initial.numSteps()),
           dt_(initial.timeStep()),
           zoh_(initial.model().type() == Scenario::Dynamics::Zoh),
-          stride_(zoh_ ? 19 : 7),
+          stride_(!zoh_ ? 7 : cost == CostType::Quadratic ? 16 : 13),
           firstFree_(firstFreeStep(initial)),
           solution_(initial),
           positionBox_(scope.positionBox),
@@ -104,7 +104,18 @@ namespace ompl_formation
     {
         assert(numSteps_ >= 2);
         if (const auto *model = dynamic_cast<const ZohDynamics *>(&initial.model()))
-            integrator_ = model->integrator();
+        {
+            // The NLP integrates with fewer Runge-Kutta steps where the turns per step are small: 0.05 rad
+            // per step of the integrator keeps it within 1e-10 rad of the model's own (the error falls
+            // as the fifth power of the step's turn); the trajectory returned is the model's propagation
+            // of the NLP's inputs (finalize_solution), so only the optimizer sees the approximation.
+            double turn = 0.0;
+            for (unsigned int k = 0; k < numSteps_; ++k)
+                for (unsigned int i = 0; i < numSpacecraft_; ++i)
+                    turn = std::max(turn, initial.at(k, i).rate.norm() * dt_);
+            const auto substeps = static_cast<unsigned int>(std::ceil(turn / 0.05));
+            integrator_ = HeldInputDynamics(std::clamp(substeps, 2u, model->integrator().getSubsteps()));
+        }
         // Euler: rest at the start (r-dot(0) = 0, w(0) = 0) is r(1) = r(0), q(1) = q(0).
         if (!zoh_)
             for (unsigned int i = 0; i < numSpacecraft_; ++i)
@@ -196,20 +207,30 @@ namespace ompl_formation
         for (unsigned int k = 0; k < numSteps_ && zoh_; ++k)
             for (unsigned int s = 0; s < numFree_; ++s)
             {
-                // The rotation rows of step k: q(k), w(k), M(k); the quadratic cost: T(k), M(k).
-                std::vector<std::size_t> rotation, inputs;
-                for (unsigned int c = 3; c < 7; ++c)
-                    rotation.push_back(var(k, s, c));
+                // The rotation rows of step k: q(k), w(k) and the variables of M(k); the quadratic cost
+                // of the force: r-dot(k), r-dot(k+1).
+                std::vector<std::size_t> rotation;
+                std::array<std::vector<std::pair<std::size_t, double>>, 10> expansion;
+                for (unsigned int c = 0; c < 7; ++c)
+                {
+                    expansion[c] = {{rotation.size(), 1.0}};
+                    rotation.push_back(var(k, s, c < 4 ? 3 + c : rateColumn + c - 4));
+                }
                 for (unsigned int c = 0; c < 3; ++c)
-                    rotation.push_back(var(k, s, rateColumn + c));
-                for (unsigned int c = 0; c < 3; ++c)
-                    rotation.push_back(var(k, s, torqueColumn + c));
+                    for (const auto &[v, sign] : torqueVariables(k, s, c))
+                    {
+                        expansion[7 + c].push_back({rotation.size(), sign});
+                        rotation.push_back(v);
+                    }
                 rotationBlocks_.push_back(makeBlock(rotation, slots));
+                rotationExpansion_.push_back(expansion);
                 if (cost_ == CostType::Quadratic)
                 {
-                    for (unsigned int c = 0; c < 6; ++c)
-                        inputs.push_back(var(k, s, forceColumn + c));
-                    inputBlocks_.push_back(makeBlock(inputs, slots));
+                    std::vector<std::size_t> velocities;
+                    for (unsigned int m = 0; m < 2; ++m)
+                        for (unsigned int c = 0; c < 3; ++c)
+                            velocities.push_back(var(k + m, s, velocityColumn + c));
+                    inputBlocks_.push_back(makeBlock(velocities, slots));
                 }
             }
         for (unsigned int k = 0; k < numSteps_ && !zoh_; ++k)
@@ -304,13 +325,15 @@ namespace ompl_formation
             {
                 const unsigned int span = k + 2 <= numSteps_ ? 3 : 2;
                 for (unsigned int s = 0; s < numFree_; ++s)
-                    for (unsigned int c = 0; c < 6; ++c, ++row)
+                    // Zoh: the force's rows only; the torque is p - n itself.
+                    for (unsigned int c = 0; c < (zoh_ ? 3u : 6u); ++c, ++row)
                     {
                         add(row, positivePart(k, s, c));
                         add(row, negativePart(k, s, c));
                         if (zoh_)
                         {
-                            add(row, var(k, s, forceColumn + c));
+                            add(row, var(k + 1, s, velocityColumn + c));
+                            add(row, var(k, s, velocityColumn + c));
                             continue;
                         }
                         for (unsigned int m = 0; m < span; ++m)
@@ -350,7 +373,7 @@ namespace ompl_formation
                 if (zoh_)
                     rotations_[k * numFree_ + s] =
                         integrator_.rotate(initial_.inertia(free_[s]), Eigen::Map<const Eigen::Vector3d>(x + var(k, s, rateColumn)),
-                                           Eigen::Map<const Eigen::Vector3d>(x + var(k, s, torqueColumn)), dt_, dt_, true);
+                                           torqueAt(x, k, s), dt_, dt_, true);
                 else
                     inputs_[k * numFree_ + s] = computeInputs(x, k, s);
             }
@@ -381,7 +404,7 @@ namespace ompl_formation
                 {
                     // Zoh: rest at both ends, no input after the last step; the rest is free.
                     const std::size_t v = var(k, f, c);
-                    const bool fixed = (c < forceColumn && !isFree(k)) || k == numSteps_;
+                    const bool fixed = c < torqueColumn ? !isFree(k) : k == numSteps_;
                     x_l[v] = fixed ? 0.0 : -unbounded;
                     x_u[v] = fixed ? 0.0 : unbounded;
                 }
@@ -440,8 +463,8 @@ namespace ompl_formation
                 {
                     Eigen::Map<Eigen::Vector3d>(x + var(k, f, velocityColumn)) = s.velocity;
                     Eigen::Map<Eigen::Vector3d>(x + var(k, f, rateColumn)) = s.rate;
-                    Eigen::Map<Eigen::Vector3d>(x + var(k, f, forceColumn)) = s.force;
-                    Eigen::Map<Eigen::Vector3d>(x + var(k, f, torqueColumn)) = s.torque;
+                    if (cost_ == CostType::Quadratic)
+                        Eigen::Map<Eigen::Vector3d>(x + var(k, f, torqueColumn)) = s.torque;
                 }
             }
         if (cost_ == CostType::L1)
@@ -500,8 +523,7 @@ namespace ompl_formation
         {
             for (unsigned int k = 0; k < numSteps_; ++k)
                 for (unsigned int s = 0; s < numFree_; ++s)
-                    for (unsigned int c = 0; c < 6; ++c)
-                        sum += x[var(k, s, forceColumn + c)] * x[var(k, s, forceColumn + c)];
+                    sum += forceAt(x, k, s).squaredNorm() + torqueAt(x, k, s).squaredNorm();
         }
         else
         {
@@ -525,8 +547,16 @@ namespace ompl_formation
         {
             for (unsigned int k = 0; k < numSteps_; ++k)
                 for (unsigned int s = 0; s < numFree_; ++s)
-                    for (unsigned int c = 0; c < 6; ++c)
-                        grad_f[var(k, s, forceColumn + c)] = 2.0 * dt_ * x[var(k, s, forceColumn + c)];
+                {
+                    // dt |T|^2 with T = (v(k+1) - v(k)) / dt, and dt |M|^2.
+                    const Eigen::Vector3d force = forceAt(x, k, s);
+                    for (unsigned int c = 0; c < 3; ++c)
+                    {
+                        grad_f[var(k + 1, s, velocityColumn + c)] += 2.0 * force(c);
+                        grad_f[var(k, s, velocityColumn + c)] -= 2.0 * force(c);
+                        grad_f[var(k, s, torqueColumn + c)] = 2.0 * dt_ * x[var(k, s, torqueColumn + c)];
+                    }
+                }
             return true;
         }
         update(x);
@@ -562,9 +592,9 @@ namespace ompl_formation
             for (unsigned int k = 0; k < numSteps_; ++k)
                 for (unsigned int s = 0; s < numFree_; ++s)
                 {
-                    for (unsigned int c = 0; c < 6; ++c)
+                    for (unsigned int c = 0; c < (zoh_ ? 3u : 6u); ++c)
                     {
-                        const double u = zoh_ ? x[var(k, s, forceColumn + c)]
+                        const double u = zoh_    ? forceAt(x, k, s)(c)
                                          : c < 3 ? inputs_[k * numFree_ + s].force(c)
                                                  : inputs_[k * numFree_ + s].torque(c - 3);
                         g[row++] = u - x[positivePart(k, s, c)] + x[negativePart(k, s, c)];
@@ -612,13 +642,14 @@ namespace ompl_formation
             for (unsigned int k = 0; k < numSteps_; ++k)
                 for (unsigned int s = 0; s < numFree_; ++s)
                 {
-                    for (unsigned int c = 0; c < 6; ++c)
+                    for (unsigned int c = 0; c < (zoh_ ? 3u : 6u); ++c)
                     {
                         values[e++] = -1.0;
                         values[e++] = 1.0;
                         if (zoh_)
                         {
-                            values[e++] = 1.0;
+                            values[e++] = 1.0 / dt_;
+                            values[e++] = -1.0 / dt_;
                             continue;
                         }
                         const Inputs &in = inputs_[k * numFree_ + s];
@@ -726,13 +757,38 @@ namespace ompl_formation
         return true;
     }
 
+    Eigen::Vector3d SmootherNlp::forceAt(const double *x, unsigned int k, unsigned int s) const
+    {
+        return (Eigen::Map<const Eigen::Vector3d>(x + var(k + 1, s, velocityColumn)) -
+                Eigen::Map<const Eigen::Vector3d>(x + var(k, s, velocityColumn))) /
+               dt_;
+    }
+
+    Eigen::Vector3d SmootherNlp::torqueAt(const double *x, unsigned int k, unsigned int s) const
+    {
+        if (cost_ == CostType::Quadratic)
+            return Eigen::Map<const Eigen::Vector3d>(x + var(k, s, torqueColumn));
+        Eigen::Vector3d torque;
+        for (unsigned int c = 0; c < 3; ++c)
+            torque(c) = x[positivePart(k, s, 3 + c)] - x[negativePart(k, s, 3 + c)];
+        return torque;
+    }
+
+    std::vector<std::pair<std::size_t, double>> SmootherNlp::torqueVariables(unsigned int k, unsigned int s,
+                                                                               unsigned int c) const
+    {
+        if (cost_ == CostType::Quadratic)
+            return {{var(k, s, torqueColumn + c), 1.0}};
+        return {{positivePart(k, s, 3 + c), 1.0}, {negativePart(k, s, 3 + c), -1.0}};
+    }
+
     HeldInputDynamics::Rotation SmootherNlp::rotation(const double *x, unsigned int k, unsigned int s) const
     {
         const std::size_t index = static_cast<std::size_t>(k) * numFree_ + s;
         const Eigen::Map<const Eigen::Vector3d> rate(x + var(k, s, rateColumn)),
-            torque(x + var(k, s, torqueColumn)), cachedRate(cachedX_.data() + var(k, s, rateColumn)),
-            cachedTorque(cachedX_.data() + var(k, s, torqueColumn));
-        if (rate == cachedRate && torque == cachedTorque)
+            cachedRate(cachedX_.data() + var(k, s, rateColumn));
+        const Eigen::Vector3d torque = torqueAt(x, k, s);
+        if (rate == cachedRate && torque == torqueAt(cachedX_.data(), k, s))
             return rotations_[index];
         return integrator_.rotate(initial_.inertia(free_[s]), rate, torque, dt_, dt_, true);
     }
@@ -742,35 +798,33 @@ namespace ompl_formation
         const auto add = [this](Ipopt::Index r, std::size_t col) {
             entries_.push_back({r, static_cast<Ipopt::Index>(col)});
         };
-        // Per step and free spacecraft: 3 position, 3 velocity, 4 attitude and 3 rate defects.
+        // Per step and free spacecraft: 3 position, 4 attitude and 3 rate defects.
         for (unsigned int k = 0; k < numSteps_; ++k)
             for (unsigned int s = 0; s < numFree_; ++s)
             {
                 for (unsigned int c = 0; c < 3; ++c, ++row)
                     for (const std::size_t v : {var(k + 1, s, c), var(k, s, c), var(k, s, velocityColumn + c),
-                                                var(k, s, forceColumn + c)})
+                                                var(k + 1, s, velocityColumn + c)})
                         add(row, v);
-                for (unsigned int c = 0; c < 3; ++c, ++row)
-                    for (const std::size_t v : {var(k + 1, s, velocityColumn + c), var(k, s, velocityColumn + c),
-                                                var(k, s, forceColumn + c)})
-                        add(row, v);
+                const auto addInputs = [&](Ipopt::Index r)
+                {
+                    for (unsigned int c = 0; c < 3; ++c)
+                        add(r, var(k, s, rateColumn + c));
+                    for (unsigned int c = 0; c < 3; ++c)
+                        for (const auto &entry : torqueVariables(k, s, c))
+                            add(r, entry.first);
+                };
                 for (unsigned int a = 0; a < 4; ++a, ++row)
                 {
                     add(row, var(k + 1, s, 3 + a));
                     for (unsigned int c = 0; c < 4; ++c)
                         add(row, var(k, s, 3 + c));
-                    for (unsigned int c = 0; c < 3; ++c)
-                        add(row, var(k, s, rateColumn + c));
-                    for (unsigned int c = 0; c < 3; ++c)
-                        add(row, var(k, s, torqueColumn + c));
+                    addInputs(row);
                 }
                 for (unsigned int a = 0; a < 3; ++a, ++row)
                 {
                     add(row, var(k + 1, s, rateColumn + a));
-                    for (unsigned int c = 0; c < 3; ++c)
-                        add(row, var(k, s, rateColumn + c));
-                    for (unsigned int c = 0; c < 3; ++c)
-                        add(row, var(k, s, torqueColumn + c));
+                    addInputs(row);
                 }
             }
         // The end attitude: the vector part of conj(goal) * q(K) vanishes (3 rows, linear). A fixed q(K)
@@ -792,15 +846,13 @@ namespace ompl_formation
 
     void SmootherNlp::zohRows(const double *x, double *g, std::size_t &row) const
     {
-        const double half = 0.5 * dt_ * dt_;
+        const double half = 0.5 * dt_;
         for (unsigned int k = 0; k < numSteps_; ++k)
             for (unsigned int s = 0; s < numFree_; ++s)
             {
                 const auto at = [&](unsigned int m, unsigned int c) { return x[var(k + m, s, c)]; };
                 for (unsigned int c = 0; c < 3; ++c)
-                    g[row++] = at(1, c) - at(0, c) - dt_ * at(0, velocityColumn + c) - half * at(0, forceColumn + c);
-                for (unsigned int c = 0; c < 3; ++c)
-                    g[row++] = at(1, velocityColumn + c) - at(0, velocityColumn + c) - dt_ * at(0, forceColumn + c);
+                    g[row++] = at(1, c) - at(0, c) - half * (at(0, velocityColumn + c) + at(1, velocityColumn + c));
                 const HeldInputDynamics::Rotation &r = rotations_[static_cast<std::size_t>(k) * numFree_ + s];
                 const Eigen::Vector4d next = HeldInputDynamics::compose(
                     Eigen::Map<const Eigen::Vector4d>(x + var(k, s, 3)), r.turn);
@@ -819,33 +871,38 @@ namespace ompl_formation
 
     void SmootherNlp::zohJacobian(const double *x, double *values, std::size_t &e) const
     {
+        const unsigned int torqueEntries = cost_ == CostType::Quadratic ? 1 : 2;
         for (unsigned int k = 0; k < numSteps_; ++k)
             for (unsigned int s = 0; s < numFree_; ++s)
             {
                 for (unsigned int c = 0; c < 3; ++c)
-                    for (const double v : {1.0, -1.0, -dt_, -0.5 * dt_ * dt_})
-                        values[e++] = v;
-                for (unsigned int c = 0; c < 3; ++c)
-                    for (const double v : {1.0, -1.0, -dt_})
+                    for (const double v : {1.0, -1.0, -0.5 * dt_, -0.5 * dt_})
                         values[e++] = v;
                 const HeldInputDynamics::Rotation &r = rotations_[static_cast<std::size_t>(k) * numFree_ + s];
                 Eigen::Matrix4d dq, dturn;
                 HeldInputDynamics::compose(Eigen::Map<const Eigen::Vector4d>(x + var(k, s, 3)), r.turn, &dq,
                                            &dturn);
                 const HeldInputDynamics::TurnJacobian dz = dturn * r.dTurn;
-                for (unsigned int a = 0; a < 4; ++a)
+                // d row / d (w, M), M through its variables: M or (p, n) = (+1, -1).
+                const auto addInputs = [&](const auto &jacobian, int a)
+                {
+                    for (int c = 0; c < 3; ++c)
+                        values[e++] = -jacobian(a, c);
+                    for (int c = 0; c < 3; ++c)
+                        for (unsigned int m = 0; m < torqueEntries; ++m)
+                            values[e++] = (m == 0 ? -1.0 : 1.0) * jacobian(a, 3 + c);
+                };
+                for (int a = 0; a < 4; ++a)
                 {
                     values[e++] = 1.0;
-                    for (unsigned int c = 0; c < 4; ++c)
+                    for (int c = 0; c < 4; ++c)
                         values[e++] = -dq(a, c);
-                    for (unsigned int c = 0; c < 6; ++c)
-                        values[e++] = -dz(a, c);
+                    addInputs(dz, a);
                 }
-                for (unsigned int a = 0; a < 3; ++a)
+                for (int a = 0; a < 3; ++a)
                 {
                     values[e++] = 1.0;
-                    for (unsigned int c = 0; c < 6; ++c)
-                        values[e++] = -r.dRate(a, c);
+                    addInputs(r.dRate, a);
                 }
             }
         for (unsigned int s = 0; s < numFree_; ++s)
@@ -859,31 +916,65 @@ namespace ompl_formation
 
     void SmootherNlp::zohHessian(const double *, double objFactor, const double *lambda, double *values)
     {
+        // Central differences of the exact gradient of -lq . (q(k) * p(w, M)) - lw . w'(w, M) in
+        // (q(k), w(k), M(k)) (10 coordinates; M moved through its first variable), then scattered onto
+        // M's variables with their signs: the attitude and rate defects are the only nonlinear rows.
+        constexpr double h = 1e-5;
         std::size_t block = 0;
         for (unsigned int k = 0; k < numSteps_; ++k)
             for (unsigned int s = 0; s < numFree_; ++s, ++block)
             {
-                // Only the attitude and rate defects are nonlinear: -lq . (q(k) * p(w, M)) - lw . w'(w, M).
-                const Eigen::Map<const Eigen::Vector4d> lq(lambda + block * 13 + 6);
-                const Eigen::Map<const Eigen::Vector3d> lw(lambda + block * 13 + 10);
-                addDifferencedHessian(
-                    rotationBlocks_[block], 1.0,
-                    [&](Eigen::VectorXd &g)
-                    {
-                        const HeldInputDynamics::Rotation r = rotation(work_.data(), k, s);
-                        Eigen::Matrix4d dq, dturn;
-                        HeldInputDynamics::compose(Eigen::Map<const Eigen::Vector4d>(work_.data() + var(k, s, 3)),
-                                                   r.turn, &dq, &dturn);
-                        g.head<4>() = -dq.transpose() * lq;
-                        g.tail<6>() = -(dturn * r.dTurn).transpose() * lq - r.dRate.transpose() * lw;
-                    },
-                    values);
+                const Eigen::Map<const Eigen::Vector4d> lq(lambda + block * 10 + 3);
+                const Eigen::Map<const Eigen::Vector3d> lw(lambda + block * 10 + 7);
+                const HessianBlock &b = rotationBlocks_[block];
+                const auto &expansion = rotationExpansion_[block];
+                const auto gradient = [&](Eigen::Matrix<double, 10, 1> &g)
+                {
+                    const HeldInputDynamics::Rotation r = rotation(work_.data(), k, s);
+                    Eigen::Matrix4d dq, dturn;
+                    HeldInputDynamics::compose(Eigen::Map<const Eigen::Vector4d>(work_.data() + var(k, s, 3)),
+                                               r.turn, &dq, &dturn);
+                    g.head<4>() = -dq.transpose() * lq;
+                    g.tail<6>() = -(dturn * r.dTurn).transpose() * lq - r.dRate.transpose() * lw;
+                };
+                Eigen::Matrix<double, 10, 10> hessian;
+                Eigen::Matrix<double, 10, 1> plus, minus;
+                for (int a = 0; a < 10; ++a)
+                {
+                    double &v = work_[b.vars[expansion[static_cast<std::size_t>(a)].front().first]];
+                    const double saved = v;
+                    v = saved + h;
+                    gradient(plus);
+                    v = saved - h;
+                    gradient(minus);
+                    v = saved;
+                    hessian.col(a) = (plus - minus) / (2.0 * h);
+                }
+                for (std::size_t a = 0; a < 10; ++a)
+                    for (std::size_t c = 0; c < 10; ++c)
+                        for (const auto &[ea, sa] : expansion[a])
+                            for (const auto &[ec, sc] : expansion[c])
+                                if (ea >= ec)
+                                    values[b.slots[ea * (ea + 1) / 2 + ec]] +=
+                                        0.5 * (hessian(static_cast<int>(a), static_cast<int>(c)) +
+                                               hessian(static_cast<int>(c), static_cast<int>(a))) *
+                                        sa * sc;
                 if (cost_ == CostType::Quadratic)
                 {
-                    // dt (|T|^2 + |M|^2): constant diagonal.
-                    const HessianBlock &b = inputBlocks_[block];
-                    for (std::size_t a = 0; a < 6; ++a)
-                        values[b.slots[a * (a + 1) / 2 + a]] += 2.0 * dt_ * objFactor;
+                    // dt |M|^2: constant diagonal on M; dt |T|^2 = |v(k+1) - v(k)|^2 / dt on the velocities.
+                    for (std::size_t c = 7; c < 10; ++c)
+                    {
+                        const std::size_t ea = expansion[c].front().first;
+                        values[b.slots[ea * (ea + 1) / 2 + ea]] += 2.0 * dt_ * objFactor;
+                    }
+                    const HessianBlock &v = inputBlocks_[block];
+                    for (std::size_t c = 0; c < 3; ++c)
+                    {
+                        const double w = 2.0 * objFactor / dt_;
+                        values[v.slots[c * (c + 1) / 2 + c]] += w;
+                        values[v.slots[(c + 3) * (c + 4) / 2 + c + 3]] += w;
+                        values[v.slots[(c + 3) * (c + 4) / 2 + c]] -= w;
+                    }
                 }
             }
     }
@@ -941,8 +1032,8 @@ namespace ompl_formation
                     const unsigned int s = static_cast<unsigned int>(slot_[i]);
                     sample.velocity = Eigen::Map<const Eigen::Vector3d>(x + var(k, s, velocityColumn));
                     sample.rate = Eigen::Map<const Eigen::Vector3d>(x + var(k, s, rateColumn));
-                    sample.force = Eigen::Map<const Eigen::Vector3d>(x + var(k, s, forceColumn));
-                    sample.torque = Eigen::Map<const Eigen::Vector3d>(x + var(k, s, torqueColumn));
+                    sample.force = k < numSteps_ ? forceAt(x, k, s) : Eigen::Vector3d::Zero();
+                    sample.torque = k < numSteps_ ? torqueAt(x, k, s) : Eigen::Vector3d::Zero();
                 }
             }
         // Zoh: the states become the propagation of the inputs, so the written trajectory is the motion

@@ -22,12 +22,14 @@ namespace ompl_formation
         them), k = 0..K: c = 0..2 r(k), c = 3..6 q(k) (x, y, z, w); with the trajectory's model
         - EulerDynamics (B = 7): nothing else per point; the inputs are the functions of r and q of
           Eqs. 2.22-2.25, and the model rows are |q|^2 = 1 at the free points k = 2..K-1;
-        - ZohDynamics (B = 19, direct multiple shooting of Eq. 2.18): c = 7..9 r-dot(k), 10..12 w(k),
-          13..15 T(k), 16..18 M(k) (held over step k; zero at K), and the model rows are, per step k < K
-          and free spacecraft, r(k+1) - r(k) - dt r-dot(k) - dt^2/2 T(k), r-dot(k+1) - r-dot(k) - dt T(k)
-          (exact, linear), q(k+1) - q(k) * p(w(k), M(k)) and w(k+1) - w'(w(k), M(k)) with p, w' the
-          turn and rate of HeldInputDynamics (first derivatives exact; Hessian blocks by central
-          differences of them). The free points are k = 1..K-1 (k = 0 and K at rest at the ends).
+        - ZohDynamics (direct multiple shooting of Eq. 2.18): c = 7..9 r-dot(k), 10..12 w(k), and for the
+          quadratic cost 13..15 M(k) (B = 16; for L1, B = 13 and M(k) = p - n of its split variables).
+          The force is T(k) = (r-dot(k+1) - r-dot(k)) / dt, exact for a held force, and the model rows
+          are, per step k < K and free spacecraft, r(k+1) - r(k) - dt (r-dot(k) + r-dot(k+1)) / 2
+          (exact, linear), q(k+1) - q(k) * p(w(k), M(k)) and w(k+1) - w'(w(k), M(k)) with p, w' the turn
+          and rate of HeldInputDynamics (first derivatives exact; Hessian blocks by central
+          differences of them); then per free spacecraft vec(conj(goal) q(K)) = 0. The free points are
+          k = 1..K-1 (k = 0 and K at rest at the ends; q(K) is free, held by the terminal rows).
         For the L1 cost then, per (k < K, s) and input component u (T(k), then M(k)), its positive and
         negative parts p, n >= 0. Rows: the model rows, the safe margins of the Scope's (step,
         constraint) pairs, then (L1) u - p + n = 0 for every input component; the L1 cost is
@@ -168,8 +170,13 @@ namespace ompl_formation
         {
             return (static_cast<std::size_t>(k) * numFree_ + s) * stride_ + c;
         }
-        /** ZohDynamics: the first of the layout's state and input columns. */
-        static constexpr unsigned int velocityColumn = 7, rateColumn = 10, forceColumn = 13, torqueColumn = 16;
+        /** ZohDynamics: the first of the layout's state and input columns (torque: quadratic cost only). */
+        static constexpr unsigned int velocityColumn = 7, rateColumn = 10, torqueColumn = 13;
+        /** ZohDynamics: the held force and torque of step k < K of the s-th free spacecraft. */
+        Eigen::Vector3d forceAt(const double *x, unsigned int k, unsigned int s) const;
+        Eigen::Vector3d torqueAt(const double *x, unsigned int k, unsigned int s) const;
+        /** ZohDynamics: the variables of M(k) with the sign M takes them with (M, or p and n). */
+        std::vector<std::pair<std::size_t, double>> torqueVariables(unsigned int k, unsigned int s, unsigned int c) const;
         /** The variables p and n of input component c (0..2 force, 3..5 torque) of step k, u = p - n. */
         std::size_t positivePart(unsigned int k, unsigned int s, unsigned int c) const
         {
@@ -259,6 +266,9 @@ namespace ompl_formation
         std::vector<Entry> entries_;
         std::vector<Entry> hessianEntries_;
         std::vector<HessianBlock> inputBlocks_, positionBlocks_, pathBlocks_, rotationBlocks_;
+        /** ZohDynamics: per rotation block, its first 7 local variables (q, w) and then, per torque
+            component, the block positions and signs of the variables of M (see torqueVariables()). */
+        std::vector<std::array<std::vector<std::pair<std::size_t, double>>, 10>> rotationExpansion_;
         std::vector<double> work_;
         // Cache of the last point.
         std::vector<double> cachedX_;
