@@ -156,7 +156,10 @@ int main(int argc, char **argv)
     try
     {
         if (formation != nullptr)
+        {
             smoothing.emplace(o.smoother, o.cost, o.decomposition);
+            smoothing->checkScenario(formation->getScenario());
+        }
     }
     catch (const std::exception &e)
     {

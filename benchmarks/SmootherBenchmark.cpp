@@ -6,12 +6,13 @@
 // (straight lines at the parabolic/constant profile: the analog of DIDO) against smoothing the plan,
 // quadratic cost. Method "multistart": the best of 5 Ipopt runs from perturbed warm starts (seed --seed), the
 // reference of the 2% goal. --cold: IpoptSmoother::setWarmStarts(false);
-// --unretained-heap: IpoptSmoother::setRetainHeap(false). Usage: smoother-benchmark
+// --unretained-heap: IpoptSmoother::setRetainHeap(false); --dynamics zoh|euler: the dynamics model instead of
+// the file's (the SLP smoother runs on euler only). Usage: smoother-benchmark
 // [--plan-time S] [--seed N] [--cost l1|quadratic|both]
 //                           [--hessian exact|lbfgs|both] [--methods
 //                           ipopt,joint,sweep,slp,simplifier,multistart]
 //                           [--trust-region L|inf [--lazy-rows]] [--attitude-trust-region Q] [--cold]
-//                           [--unretained-heap]
+//                           [--unretained-heap] [--dynamics zoh|euler]
 //                           [--nodes 8,15,20,30,40,50 [--runs N]] [--ipopt-int|--ipopt-num|--ipopt-str
 //                           NAME=VALUE]... SCENARIO.yaml...
 #include "ompl_formation/planners/ConnectorRRT.h"
@@ -31,6 +32,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -54,9 +56,19 @@ namespace
         bool lazyRows{false};
         bool cold{false};
         bool unretainedHeap{false};
+        std::optional<Scenario::Dynamics> dynamics;
         std::vector<std::pair<std::string, std::string>> ipoptStrings;
         std::vector<std::string> scenarios;
     };
+
+    /** The scenario of \a file with the dynamics model of --dynamics, if given. */
+    Scenario load(const std::string &file, const Options &o)
+    {
+        Scenario scenario = ScenarioLoader::load(file);
+        if (o.dynamics)
+            scenario.dynamics = *o.dynamics;
+        return scenario;
+    }
 
     Options parse(int argc, char **argv)
     {
@@ -80,6 +92,13 @@ namespace
                 o.cold = true;
             else if (arg == "--unretained-heap")
                 o.unretainedHeap = true;
+            else if (arg == "--dynamics")
+            {
+                const std::string v = next();
+                if (v != "zoh" && v != "euler")
+                    throw std::invalid_argument("--dynamics expects zoh or euler");
+                o.dynamics = v == "zoh" ? Scenario::Dynamics::Zoh : Scenario::Dynamics::Euler;
+            }
             else if (arg == "--attitude-trust-region")
                 o.attitudeTrustRegion = std::stod(next());
             else if (arg == "--runs")
@@ -252,7 +271,7 @@ namespace
             "|---|---|---|---|---|---|\n");
         for (const std::string &file : o.scenarios)
         {
-            const Scenario scenario = ScenarioLoader::load(file);
+            const Scenario scenario = load(file, o);
             FormationSetup setup(scenario);
             std::vector<ompl::geometric::PathGeometric> plans;
             std::vector<double> planTimes;
@@ -340,7 +359,7 @@ int main(int argc, char **argv)
     {
         try
         {
-            const Scenario scenario = ScenarioLoader::load(file);
+            const Scenario scenario = load(file, o);
             FormationSetup setup(scenario);
             ompl::geometric::PathGeometric path(setup.getSpaceInformation());
             double planTime = 0.0;

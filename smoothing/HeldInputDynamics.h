@@ -36,10 +36,16 @@ namespace ompl_formation
             RateJacobian dRate{RateJacobian::Zero()};
         };
 
-        /** \brief Integrator with \a substeps >= 1 Runge-Kutta steps per time step (default 8: at
-            0.3 rad per time step, the largest turn of the seed's problems, it is accurate to about
-            1e-12 rad; tests/smoothing/HeldInputDynamicsTest.cpp). \throws std::invalid_argument on 0. */
-        explicit HeldInputDynamics(unsigned int substeps = 8);
+        /** \brief Integrator with \a substeps >= 1 Runge-Kutta steps per time step (default 10: at 0.25 rad
+            per time step with a non-spherical inertia it is within 1e-9 rad of a 1000-step integration,
+            tests/smoothing/HeldInputDynamicsTest.cpp; the error falls as the fifth power of the turn per
+            Runge-Kutta step, see errorBound()). \throws std::invalid_argument on 0. */
+        explicit HeldInputDynamics(unsigned int substeps = 10);
+
+        /** \brief An allowance (rad) for this integrator's error over a time step in which the body
+            turns by at most \a turn rad: 0.01 (turn / n)^4 turn with n = getSubsteps(), three times the
+            error measured at 0.25 rad (1.2e-9 with 8 steps), and at least 1e-9. */
+        double errorBound(double turn) const;
 
         /** \brief See the constructor. */
         unsigned int getSubsteps() const { return substeps_; }

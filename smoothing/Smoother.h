@@ -46,7 +46,8 @@ namespace ompl_formation
         /** \brief See setProgressCallback(). */
         const SmootherProgress &getProgressCallback() const { return progress_; }
 
-        /** \brief Largest accepted dynamics residual, boundary error and bounds excursion; default 1e-6 (a trajectory is the motion its inputs produce to integrator accuracy). */
+        /** \brief Largest accepted dynamics residual, boundary error and bounds excursion; default 1e-6 (a
+         * trajectory is the motion its inputs produce to integrator accuracy). */
         void setAcceptanceTolerance(double tolerance);
         /** \brief See setAcceptanceTolerance(). */
         double getAcceptanceTolerance() const { return tolerance_; }

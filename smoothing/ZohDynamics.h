@@ -12,16 +12,11 @@ namespace ompl_formation
     class ZohDynamics : public DynamicsModel
     {
       public:
-        /** \brief The model with the integrator \a integrator (default: 8 Runge-Kutta steps per step). */
+        /** \brief The model with the integrator \a integrator (default: 10 Runge-Kutta steps per step). */
         explicit ZohDynamics(HeldInputDynamics integrator = HeldInputDynamics());
 
         /** \brief The integrator used. */
         const HeldInputDynamics &integrator() const { return integrator_; }
-
-        /** \brief Turn (rad) added to every rotation bound for the integrator's own error: the Runge-Kutta
-            step is accurate to about 1e-12 rad at the rates of the seed's problems, and this allowance
-            keeps the certified check honest for the motion itself, not only for its integration. */
-        static constexpr double integrationAllowance = 1e-9;
 
         std::string name() const override { return "zoh"; }
         Scenario::Dynamics type() const override { return Scenario::Dynamics::Zoh; }

@@ -23,6 +23,10 @@ namespace ompl_formation::apps
             \throws std::invalid_argument on other names. */
         SmoothingStage(std::string smoother, const std::string &cost, std::string decomposition = "");
 
+        /** \brief Checks that the smoother can run on \a scenario's dynamics model (the SLP smoother's LPs
+            linearize the Euler map only). \throws std::invalid_argument naming the file if not. */
+        void checkScenario(const Scenario &scenario) const;
+
         /** \brief Runs on \a path of \a setup, printing progress to \a log, writing trajectory.csv and
             trajectory.json into \a dir. With the smoother "none" the trajectory is
             TimeParameterization::computeOnPath()'s (the plan itself, rest at every waypoint), checked by

@@ -73,6 +73,12 @@ namespace ompl_formation
             throw std::invalid_argument("HeldInputDynamics: at least one Runge-Kutta step is needed");
     }
 
+    double HeldInputDynamics::errorBound(double turn) const
+    {
+        const double perStep = turn / substeps_;
+        return std::max(1e-9, 0.01 * perStep * perStep * perStep * perStep * turn);
+    }
+
     void HeldInputDynamics::translate(const Eigen::Vector3d &position, const Eigen::Vector3d &velocity,
                                       const Eigen::Vector3d &force, double tau, Eigen::Vector3d &positionOut,
                                       Eigen::Vector3d &velocityOut)
@@ -96,8 +102,7 @@ namespace ompl_formation
         }
         const double fraction = timeStep > 0.0 ? std::min(1.0, tau / timeStep) : 1.0;
         // The small tolerance keeps a whole step from rounding up to one Runge-Kutta step more.
-        const auto steps =
-            static_cast<unsigned int>(std::max(1.0, std::ceil(substeps_ * fraction - 1e-9)));
+        const auto steps = static_cast<unsigned int>(std::max(1.0, std::ceil(substeps_ * fraction - 1e-9)));
         if (!derivatives)
         {
             Eigen::Vector4d p;

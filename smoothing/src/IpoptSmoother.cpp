@@ -321,8 +321,7 @@ namespace ompl_formation
         if (decompositionFor(numSpacecraft) == Decomposition::PerSpacecraft)
             return sweeps(session, initial, region);
         if (!std::isfinite(region))
-            return session.solve(initial,
-                                 SmootherNlp::Scope::unscreened(everyone, initial, constraints()),
+            return session.solve(initial, SmootherNlp::Scope::unscreened(everyone, initial, constraints()),
                                  getProgressCallback());
         if (boxed)
             return boxedRounds(session, initial, everyone);
@@ -454,12 +453,12 @@ namespace ompl_formation
                 LazyState &state = states[i];
                 if (!warmStarts_)
                     state.kept.clear();  // cold: no rows carried over either
-                Candidate move =
-                    std::isfinite(region)
-                        ? lazyRounds(session, current.trajectory, {i}, region, nullptr, state)
-                        : session.solve(current.trajectory,
-                                        SmootherNlp::Scope::unscreened({i}, current.trajectory, constraints()), nullptr,
-                                        &state.duals, &state.duals);
+                Candidate move = std::isfinite(region)
+                                     ? lazyRounds(session, current.trajectory, {i}, region, nullptr, state)
+                                     : session.solve(current.trajectory,
+                                                     SmootherNlp::Scope::unscreened({i}, current.trajectory,
+                                                                                    constraints()),
+                                                     nullptr, &state.duals, &state.duals);
                 current.iterations += move.iterations;
                 timedOut = session.expired();
                 const double moved = SmoothingCost::evaluate(move.trajectory, getCostType());

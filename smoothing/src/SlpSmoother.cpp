@@ -392,9 +392,10 @@ namespace ompl_formation
     Smoother::Candidate SlpSmoother::optimize(const Trajectory &initial)
     {
         if (initial.model().type() != Scenario::Dynamics::Euler)
-            throw std::invalid_argument("SlpSmoother: its LPs linearize the seed's Euler map (Eqs. 2.19-2.25); "
-                                        "this trajectory's dynamics model is " + initial.model().name() +
-                                        " (use dynamics: euler, or IpoptSmoother)");
+            throw std::invalid_argument(
+                "SlpSmoother: its LPs linearize the seed's Euler map (Eqs. 2.19-2.25); "
+                "this trajectory's dynamics model is " +
+                initial.model().name() + " (use dynamics: euler, or IpoptSmoother)");
         const auto begin = std::chrono::steady_clock::now();
         const unsigned int n = initial.numSpacecraft();
         const CostType cost = getCostType();

@@ -101,9 +101,9 @@ namespace ompl_formation
                     << "); returned the " << (useCandidate ? "optimized" : "initial") << " one";
             }
             else if (!ok)
-                why << "the optimized trajectory fails verification (certified margin " << check->minMarginCertified
-                    << ", dynamics residual " << check->maxDynamicsResidual << ", boundary error "
-                    << check->maxBoundaryError << "); returned the initial trajectory";
+                why << "the optimized trajectory fails verification (certified margin "
+                    << check->minMarginCertified << ", dynamics residual " << check->maxDynamicsResidual
+                    << ", boundary error " << check->maxBoundaryError << "); returned the initial trajectory";
             else
                 why << "the optimized trajectory costs more (" << cost << " > " << result.costBefore
                     << "); returned the initial trajectory";

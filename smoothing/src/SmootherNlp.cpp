@@ -17,6 +17,29 @@ namespace ompl_formation
         {
             return Eigen::Quaterniond(q(3), q(0), q(1), q(2));
         }
+
+        /** The Jacobian of \a gradient (filling an Eigen::VectorXd of \a size) by central differences,
+            moving the values at \a coordinates one at a time: error O(h^2), rounding O(eps / h). */
+        template <typename Gradient>
+        Eigen::MatrixXd centralDifferences(const std::vector<double *> &coordinates, Eigen::Index size,
+                                           Gradient gradient)
+        {
+            constexpr double h = 1e-5;
+            Eigen::VectorXd plus(size), minus(size);
+            Eigen::MatrixXd jacobian(size, static_cast<Eigen::Index>(coordinates.size()));
+            for (std::size_t a = 0; a < coordinates.size(); ++a)
+            {
+                double &v = *coordinates[a];
+                const double saved = v;
+                v = saved + h;
+                gradient(plus);
+                v = saved - h;
+                gradient(minus);
+                v = saved;
+                jacobian.col(static_cast<Eigen::Index>(a)) = (plus - minus) / (2.0 * h);
+            }
+            return jacobian;
+        }
     }  // namespace
 
     std::vector<unsigned int> SmootherNlp::involving(const std::vector<unsigned int> &free,
@@ -96,7 +119,9 @@ namespace ompl_formation
           numSteps_(initial.numSteps()),
           dt_(initial.timeStep()),
           zoh_(initial.model().type() == Scenario::Dynamics::Zoh),
-          stride_(!zoh_ ? 7 : cost == CostType::Quadratic ? 16 : 13),
+          stride_(!zoh_                         ? 7
+                  : cost == CostType::Quadratic ? 16
+                                                : 13),
           firstFree_(firstFreeStep(initial)),
           solution_(initial),
           positionBox_(scope.positionBox),
@@ -257,22 +282,12 @@ namespace ompl_formation
     {
         if (weight == 0.0)
             return;
-        // Central differences of an analytic gradient: error O(h^2), rounding O(eps / h).
-        constexpr double h = 1e-5;
         const std::size_t n = block.vars.size();
-        Eigen::VectorXd plus(n), minus(n);
-        Eigen::MatrixXd hessian(n, n);
-        for (std::size_t a = 0; a < n; ++a)
-        {
-            double &v = work_[block.vars[a]];
-            const double saved = v;
-            v = saved + h;
-            gradient(plus);
-            v = saved - h;
-            gradient(minus);
-            v = saved;
-            hessian.col(a) = (plus - minus) / (2.0 * h);
-        }
+        std::vector<double *> coordinates;
+        for (const std::size_t v : block.vars)
+            coordinates.push_back(&work_[v]);
+        const Eigen::MatrixXd hessian =
+            centralDifferences(coordinates, static_cast<Eigen::Index>(n), gradient);
         for (std::size_t a = 0; a < n; ++a)
             for (std::size_t b = 0; b <= a; ++b)
                 values[block.slots[a * (a + 1) / 2 + b]] += 0.5 * weight * (hessian(a, b) + hessian(b, a));
@@ -372,7 +387,8 @@ namespace ompl_formation
             {
                 if (zoh_)
                     rotations_[k * numFree_ + s] =
-                        integrator_.rotate(initial_.inertia(free_[s]), Eigen::Map<const Eigen::Vector3d>(x + var(k, s, rateColumn)),
+                        integrator_.rotate(initial_.inertia(free_[s]),
+                                           Eigen::Map<const Eigen::Vector3d>(x + var(k, s, rateColumn)),
                                            torqueAt(x, k, s), dt_, dt_, true);
                 else
                     inputs_[k * numFree_ + s] = computeInputs(x, k, s);
@@ -775,7 +791,7 @@ namespace ompl_formation
     }
 
     std::vector<std::pair<std::size_t, double>> SmootherNlp::torqueVariables(unsigned int k, unsigned int s,
-                                                                               unsigned int c) const
+                                                                             unsigned int c) const
     {
         if (cost_ == CostType::Quadratic)
             return {{var(k, s, torqueColumn + c), 1.0}};
@@ -852,10 +868,11 @@ namespace ompl_formation
             {
                 const auto at = [&](unsigned int m, unsigned int c) { return x[var(k + m, s, c)]; };
                 for (unsigned int c = 0; c < 3; ++c)
-                    g[row++] = at(1, c) - at(0, c) - half * (at(0, velocityColumn + c) + at(1, velocityColumn + c));
+                    g[row++] =
+                        at(1, c) - at(0, c) - half * (at(0, velocityColumn + c) + at(1, velocityColumn + c));
                 const HeldInputDynamics::Rotation &r = rotations_[static_cast<std::size_t>(k) * numFree_ + s];
-                const Eigen::Vector4d next = HeldInputDynamics::compose(
-                    Eigen::Map<const Eigen::Vector4d>(x + var(k, s, 3)), r.turn);
+                const Eigen::Vector4d next =
+                    HeldInputDynamics::compose(Eigen::Map<const Eigen::Vector4d>(x + var(k, s, 3)), r.turn);
                 for (unsigned int a = 0; a < 4; ++a)
                     g[row++] = at(1, 3 + a) - next(a);
                 for (unsigned int a = 0; a < 3; ++a)
@@ -863,7 +880,8 @@ namespace ompl_formation
             }
         for (unsigned int s = 0; s < numFree_; ++s)
         {
-            const Eigen::Vector3d error = goalRows(s) * Eigen::Map<const Eigen::Vector4d>(x + var(numSteps_, s, 3));
+            const Eigen::Vector3d error =
+                goalRows(s) * Eigen::Map<const Eigen::Vector4d>(x + var(numSteps_, s, 3));
             for (unsigned int a = 0; a < 3; ++a)
                 g[row++] = error(a);
         }
@@ -919,7 +937,6 @@ namespace ompl_formation
         // Central differences of the exact gradient of -lq . (q(k) * p(w, M)) - lw . w'(w, M) in
         // (q(k), w(k), M(k)) (10 coordinates; M moved through its first variable), then scattered onto
         // M's variables with their signs: the attitude and rate defects are the only nonlinear rows.
-        constexpr double h = 1e-5;
         std::size_t block = 0;
         for (unsigned int k = 0; k < numSteps_; ++k)
             for (unsigned int s = 0; s < numFree_; ++s, ++block)
@@ -928,7 +945,7 @@ namespace ompl_formation
                 const Eigen::Map<const Eigen::Vector3d> lw(lambda + block * 10 + 7);
                 const HessianBlock &b = rotationBlocks_[block];
                 const auto &expansion = rotationExpansion_[block];
-                const auto gradient = [&](Eigen::Matrix<double, 10, 1> &g)
+                const auto gradient = [&](Eigen::VectorXd &g)
                 {
                     const HeldInputDynamics::Rotation r = rotation(work_.data(), k, s);
                     Eigen::Matrix4d dq, dturn;
@@ -937,27 +954,19 @@ namespace ompl_formation
                     g.head<4>() = -dq.transpose() * lq;
                     g.tail<6>() = -(dturn * r.dTurn).transpose() * lq - r.dRate.transpose() * lw;
                 };
-                Eigen::Matrix<double, 10, 10> hessian;
-                Eigen::Matrix<double, 10, 1> plus, minus;
-                for (int a = 0; a < 10; ++a)
-                {
-                    double &v = work_[b.vars[expansion[static_cast<std::size_t>(a)].front().first]];
-                    const double saved = v;
-                    v = saved + h;
-                    gradient(plus);
-                    v = saved - h;
-                    gradient(minus);
-                    v = saved;
-                    hessian.col(a) = (plus - minus) / (2.0 * h);
-                }
+                std::vector<double *> coordinates;
+                for (const auto &variables : expansion)
+                    coordinates.push_back(&work_[b.vars[variables.front().first]]);
+                const Eigen::MatrixXd hessian = centralDifferences(coordinates, 10, gradient);
                 for (std::size_t a = 0; a < 10; ++a)
                     for (std::size_t c = 0; c < 10; ++c)
                         for (const auto &[ea, sa] : expansion[a])
                             for (const auto &[ec, sc] : expansion[c])
                                 if (ea >= ec)
                                     values[b.slots[ea * (ea + 1) / 2 + ec]] +=
-                                        0.5 * (hessian(static_cast<int>(a), static_cast<int>(c)) +
-                                               hessian(static_cast<int>(c), static_cast<int>(a))) *
+                                        0.5 *
+                                        (hessian(static_cast<int>(a), static_cast<int>(c)) +
+                                         hessian(static_cast<int>(c), static_cast<int>(a))) *
                                         sa * sc;
                 if (cost_ == CostType::Quadratic)
                 {
@@ -1042,6 +1051,7 @@ namespace ompl_formation
         solution_.rebuild();
         if (const auto *zoh = dynamic_cast<const ZohDynamics *>(&initial_.model()))
             for (const unsigned int i : free_)
-                zoh->steerToRest(solution_, i, initial_.at(numSteps_, i).position, initial_.at(numSteps_, i).attitude);
+                zoh->steerToRest(solution_, i, initial_.at(numSteps_, i).position,
+                                 initial_.at(numSteps_, i).attitude);
     }
 }  // namespace ompl_formation

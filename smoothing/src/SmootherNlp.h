@@ -176,7 +176,8 @@ namespace ompl_formation
         Eigen::Vector3d forceAt(const double *x, unsigned int k, unsigned int s) const;
         Eigen::Vector3d torqueAt(const double *x, unsigned int k, unsigned int s) const;
         /** ZohDynamics: the variables of M(k) with the sign M takes them with (M, or p and n). */
-        std::vector<std::pair<std::size_t, double>> torqueVariables(unsigned int k, unsigned int s, unsigned int c) const;
+        std::vector<std::pair<std::size_t, double>> torqueVariables(unsigned int k, unsigned int s,
+                                                                    unsigned int c) const;
         /** The variables p and n of input component c (0..2 force, 3..5 torque) of step k, u = p - n. */
         std::size_t positivePart(unsigned int k, unsigned int s, unsigned int c) const
         {

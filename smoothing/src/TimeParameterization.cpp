@@ -302,7 +302,8 @@ namespace ompl_formation
         // Held Euler torques drift from the path's attitudes; the last two steps bring it to the goal.
         if (const auto *zoh = dynamic_cast<const ZohDynamics *>(model_.get()))
             for (unsigned int i = 0; i < space_->getNumSpacecraft(); ++i)
-                zoh->steerToRest(propagated, i, trajectory.at(steps, i).position, trajectory.at(steps, i).attitude);
+                zoh->steerToRest(propagated, i, trajectory.at(steps, i).position,
+                                 trajectory.at(steps, i).attitude);
         return propagated;
     }
 }  // namespace ompl_formation

@@ -46,8 +46,9 @@ namespace ompl_formation
             Eigen::Quaterniond &q = at(k, i).attitude;
             const double norm = q.norm();
             if (!(norm > 0.0) || !std::isfinite(norm))
-                throw std::invalid_argument("Trajectory::rebuild: attitude of spacecraft " + std::to_string(i) +
-                                            " at step " + std::to_string(k) + " is zero or not finite");
+                throw std::invalid_argument("Trajectory::rebuild: attitude of spacecraft " +
+                                            std::to_string(i) + " at step " + std::to_string(k) +
+                                            " is zero or not finite");
             q.coeffs() /= norm;
             if (k > 0 && q.coeffs().dot(at(k - 1, i).attitude.coeffs()) < 0.0)
                 q.coeffs() = -q.coeffs();

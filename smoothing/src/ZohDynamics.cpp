@@ -18,9 +18,7 @@ namespace ompl_formation
         }
     }  // namespace
 
-    ZohDynamics::ZohDynamics(HeldInputDynamics integrator) : integrator_(integrator)
-    {
-    }
+    ZohDynamics::ZohDynamics(HeldInputDynamics integrator) : integrator_(integrator) {}
 
     void ZohDynamics::step(const Eigen::Matrix3d &inertia, const SpacecraftSample &from, double timeStep,
                            SpacecraftSample &to) const
@@ -40,7 +38,8 @@ namespace ompl_formation
         const double tau = s * timeStep;
         Eigen::Vector3d velocity;
         HeldInputDynamics::translate(from.position, from.velocity, from.force, tau, position, velocity);
-        attitude = turned(from.attitude, integrator_.rotate(inertia, from.rate, from.torque, tau, timeStep).turn);
+        attitude =
+            turned(from.attitude, integrator_.rotate(inertia, from.rate, from.torque, tau, timeStep).turn);
     }
 
     void ZohDynamics::motionBound(const Eigen::Matrix3d &inertia, const SpacecraftSample &from,
@@ -52,8 +51,10 @@ namespace ompl_formation
         const double h = 0.5 * (s1 - s0) * timeStep, middle = 0.5 * (s0 + s1) * timeStep;
         const Eigen::Vector3d velocity = from.velocity + middle * from.force;
         translation = velocity.norm() * h + 0.5 * from.force.norm() * h * h;
-        rotation = HeldInputDynamics::rateBound(inertia, from.rate, from.torque, timeStep) * h +
-                   integrationAllowance;
+        // Plus the integrator's own error over the step, so that the bound holds for the motion itself,
+        // not only for its integration.
+        const double rate = HeldInputDynamics::rateBound(inertia, from.rate, from.torque, timeStep);
+        rotation = rate * h + integrator_.errorBound(rate * timeStep);
     }
 
     void ZohDynamics::rebuild(Trajectory &trajectory) const
@@ -64,13 +65,15 @@ namespace ompl_formation
             SpacecraftSample &first = trajectory.at(0, i);
             first.attitude.normalize();
             for (unsigned int k = 0; k < last; ++k)
-                step(trajectory.inertia(i), trajectory.at(k, i), trajectory.timeStep(), trajectory.at(k + 1, i));
+                step(trajectory.inertia(i), trajectory.at(k, i), trajectory.timeStep(),
+                     trajectory.at(k + 1, i));
             trajectory.at(last, i).force.setZero();
             trajectory.at(last, i).torque.setZero();
         }
     }
 
-    double ZohDynamics::steerToRest(Trajectory &trajectory, unsigned int i, const Eigen::Vector3d &goalPosition,
+    double ZohDynamics::steerToRest(Trajectory &trajectory, unsigned int i,
+                                    const Eigen::Vector3d &goalPosition,
                                     const Eigen::Quaterniond &goalAttitude) const
     {
         const unsigned int last = trajectory.numSteps();

@@ -41,9 +41,10 @@ namespace
         tp.configure(setup.getScenario());
         // A planned path: the straight one makes the coupled maneuver's spacecraft meet, where the
         // collision and line-of-sight margins are not differentiable.
-        const auto path = scenario == "simple_maneuver"           ? smoothing_test::simpleManeuverPath(setup)
-                          : scenario.find("name:") != std::string::npos ? smoothing_test::path(setup)
-                                                                        : smoothing_test::planned(setup, 10.0);
+        const auto path = scenario == "simple_maneuver" ? smoothing_test::simpleManeuverPath(setup)
+                          : scenario.find("name:") != std::string::npos
+                              ? smoothing_test::path(setup)
+                              : smoothing_test::planned(setup, 10.0);
         IpoptSmoother smoother(setup);
         smoother.setCostType(cost);
         smoother.setMaxIterations(1);
@@ -80,8 +81,9 @@ TEST_CASE("Ipopt derivative_test: no errors in the first derivatives", "[smoothi
                 INFO(scenario << " " << costTypeName(cost) << " " << model);
                 const std::string file = std::string(FORMATION_BINARY_DIR) + "/derivative_test_" + scenario +
                                          "_" + costTypeName(cost) + "_" + model + ".out";
-                const std::string report = derivativeReport(scenario, cost, file, IpoptSmoother::Decomposition::Joint,
-                                                            std::numeric_limits<double>::infinity(), dynamics);
+                const std::string report =
+                    derivativeReport(scenario, cost, file, IpoptSmoother::Decomposition::Joint,
+                                     std::numeric_limits<double>::infinity(), dynamics);
                 CHECK(report.find("Starting derivative checker") != std::string::npos);
                 CHECK(report.find("No errors detected by derivative checker") != std::string::npos);
             }
@@ -111,8 +113,8 @@ smoother: {total_time: 6, time_step: 1.0}
         const std::string report = derivativeReport(
             slew, cost,
             std::string(FORMATION_BINARY_DIR) + "/derivative_test_hessian_" + costTypeName(cost) + ".out",
-            IpoptSmoother::Decomposition::Joint, std::numeric_limits<double>::infinity(), Scenario::Dynamics::Zoh,
-            "second-order");
+            IpoptSmoother::Decomposition::Joint, std::numeric_limits<double>::infinity(),
+            Scenario::Dynamics::Zoh, "second-order");
         CHECK(report.find("Starting derivative checker for second derivatives") != std::string::npos);
         CHECK(report.find("No errors detected by derivative checker") != std::string::npos);
     }

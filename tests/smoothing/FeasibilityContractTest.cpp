@@ -70,7 +70,8 @@ TEST_CASE("Every formation scenario: smoothing keeps it feasible at 10x and neve
         const SmoothingResult r = ipopt.smooth(discretize(setup, path, CostType::L1));
         CHECK(r.verification.maxBoundaryError < 1e-9);
         checkContract(r);
-        const std::filesystem::path csv = std::filesystem::path(FORMATION_BINARY_DIR) / ("contract_" + name + ".csv");
+        const std::filesystem::path csv =
+            std::filesystem::path(FORMATION_BINARY_DIR) / ("contract_" + name + ".csv");
         TrajectoryWriter(setup).writeCsv(csv.string(), r.trajectory);
         const smoothing_test::Reintegration flown =
             smoothing_test::reintegrate(csv.string(), smoothing_test::expectedOf(scenario));

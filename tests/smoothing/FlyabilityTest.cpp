@@ -44,8 +44,8 @@ TEST_CASE("Every formation scenario: the plan on its direct motions is flyable a
         CHECK(v.minMarginCertified >= 0.0);
         CHECK(v.ok(1e-6));
         TrajectoryWriter(setup).writeCsv((dir / (name + ".csv")).string(), plan);
-        const smoothing_test::Reintegration r =
-            smoothing_test::reintegrate((dir / (name + ".csv")).string(), smoothing_test::expectedOf(scenario));
+        const smoothing_test::Reintegration r = smoothing_test::reintegrate(
+            (dir / (name + ".csv")).string(), smoothing_test::expectedOf(scenario));
         CHECK(r.points == static_cast<std::size_t>(plan.numSteps()) * plan.numSpacecraft());
         CHECK(r.maxStateError < 1e-6);
         CHECK(r.maxGoalError < 1e-6);

@@ -142,7 +142,7 @@ TEST_CASE("Progress callback and options", "[smoothing]")
     CHECK_THROWS_AS(smoother.setAcceptableIterations(0), std::invalid_argument);
     CHECK_THROWS_AS(
         smoother.smooth(Trajectory(10, 1.0, {Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()},
-                                    DynamicsModel::create(Scenario::Dynamics::Euler))),
+                                   DynamicsModel::create(Scenario::Dynamics::Euler))),
         std::invalid_argument);
 }
 

@@ -61,7 +61,8 @@ namespace smoothing_test
 
     /** d/dt of (r, v, q, w) under held force T and body torque M (Eqs. 2.6-2.8, unit mass). */
     inline Eigen::Matrix<double, 13, 1> rigidBodyRates(const Eigen::Matrix<double, 13, 1> &x,
-                                                       const Eigen::Vector3d &force, const Eigen::Vector3d &torque,
+                                                       const Eigen::Vector3d &force,
+                                                       const Eigen::Vector3d &torque,
                                                        const Eigen::Matrix3d &inertia)
     {
         Eigen::Matrix<double, 13, 1> d;
@@ -136,16 +137,17 @@ namespace smoothing_test
                 const WrittenRow &next = rows[k + 1];
                 const Eigen::Quaterniond integrated(x(9), x(6), x(7), x(8)),
                     written(next.q(3), next.q(0), next.q(1), next.q(2));
-                result.maxStateError = std::max(
-                    {result.maxStateError, (x.segment<3>(0) - next.r).norm(), (x.segment<3>(3) - next.v).norm(),
-                     (x.segment<3>(10) - next.w).norm(),
-                     integrated.normalized().angularDistance(written.normalized())});
+                result.maxStateError =
+                    std::max({result.maxStateError, (x.segment<3>(0) - next.r).norm(),
+                              (x.segment<3>(3) - next.v).norm(), (x.segment<3>(10) - next.w).norm(),
+                              integrated.normalized().angularDistance(written.normalized())});
                 ++result.points;
             }
             const Eigen::Quaterniond end(x(9), x(6), x(7), x(8));
-            result.maxGoalError = std::max({result.maxGoalError, (x.segment<3>(0) - goal->second.position).norm(),
-                                            end.normalized().angularDistance(goal->second.attitude),
-                                            x.segment<3>(3).norm(), x.segment<3>(10).norm()});
+            result.maxGoalError =
+                std::max({result.maxGoalError, (x.segment<3>(0) - goal->second.position).norm(),
+                          end.normalized().angularDistance(goal->second.attitude), x.segment<3>(3).norm(),
+                          x.segment<3>(10).norm()});
         }
         return result;
     }

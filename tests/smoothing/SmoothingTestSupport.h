@@ -23,7 +23,8 @@ namespace smoothing_test
     }
 
     /** The scenario \a name with the dynamics model \a dynamics instead of the file's. */
-    inline ompl_formation::Scenario scenario(const std::string &name, ompl_formation::Scenario::Dynamics dynamics)
+    inline ompl_formation::Scenario scenario(const std::string &name,
+                                             ompl_formation::Scenario::Dynamics dynamics)
     {
         ompl_formation::Scenario s = scenario(name);
         s.dynamics = dynamics;

@@ -92,11 +92,16 @@ TEST_CASE("Default number of steps: max(10, ceil(L / (v dt)))", "[smoothing]")
     CHECK_THROWS_AS(tp.setTimeStep(-1.0), std::invalid_argument);
     tp.setTotalTime(0.4);
     CHECK_THROWS_AS(tp.compute(path), std::invalid_argument);
-    CHECK_THROWS_AS(Trajectory(0, 1.0, {Eigen::Matrix3d::Identity()}, DynamicsModel::create(Scenario::Dynamics::Euler)), std::invalid_argument);
-    CHECK_THROWS_AS(Trajectory(5, 1.0, {-Eigen::Matrix3d::Identity()}, DynamicsModel::create(Scenario::Dynamics::Euler)), std::invalid_argument);
+    CHECK_THROWS_AS(
+        Trajectory(0, 1.0, {Eigen::Matrix3d::Identity()}, DynamicsModel::create(Scenario::Dynamics::Euler)),
+        std::invalid_argument);
+    CHECK_THROWS_AS(
+        Trajectory(5, 1.0, {-Eigen::Matrix3d::Identity()}, DynamicsModel::create(Scenario::Dynamics::Euler)),
+        std::invalid_argument);
 }
 
-TEST_CASE("Straight line of Example A under zoh: at rest at the goal, the motion of its inputs", "[smoothing]")
+TEST_CASE("Straight line of Example A under zoh: at rest at the goal, the motion of its inputs",
+          "[smoothing]")
 {
     const Scenario scenario = smoothing_test::scenario("example_a");
     REQUIRE(scenario.dynamics == Scenario::Dynamics::Zoh);
@@ -104,7 +109,8 @@ TEST_CASE("Straight line of Example A under zoh: at rest at the goal, the motion
     TimeParameterization tp(setup.getFormationSpace());
     tp.configure(scenario);
     const double k = 40.0, theta = M_PI / 2.0;
-    for (const auto profile : {TimeParameterization::Profile::ConstantSpeed, TimeParameterization::Profile::ParabolicSpeed})
+    for (const auto profile :
+         {TimeParameterization::Profile::ConstantSpeed, TimeParameterization::Profile::ParabolicSpeed})
     {
         tp.setProfile(profile);
         const Trajectory t = tp.compute(smoothing_test::path(setup));
@@ -114,7 +120,8 @@ TEST_CASE("Straight line of Example A under zoh: at rest at the goal, the motion
         CHECK(v.maxBoundaryError < 1e-12);
         // The held-input bounds: 2 |D|_1 / ((K-1) dt) + 2 J theta / ((K-1) dt), the same argument for the
         // angle as for a distance (docs/smoothing.md); the constant-speed translation attains its part.
-        CHECK(SmoothingCost::lowerBound(t, CostType::L1) == Approx(2.0 * (60.0 + theta) / (k - 1.0)).epsilon(1e-12));
+        CHECK(SmoothingCost::lowerBound(t, CostType::L1) ==
+              Approx(2.0 * (60.0 + theta) / (k - 1.0)).epsilon(1e-12));
         CHECK(SmoothingCost::lowerBound(t, CostType::Quadratic) ==
               Approx(12.0 * (1400.0 + theta * theta) / (k * (k * k - 1.0))).epsilon(1e-12));
         CHECK(SmoothingCost::evaluate(t, CostType::L1) >= SmoothingCost::lowerBound(t, CostType::L1));

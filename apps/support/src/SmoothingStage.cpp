@@ -62,6 +62,14 @@ namespace ompl_formation::apps
             throw std::invalid_argument("--cost expects l1 or quadratic, got '" + cost + "'");
     }
 
+    void SmoothingStage::checkScenario(const Scenario &scenario) const
+    {
+        if (smoother_ == "slp" && scenario.dynamics != Scenario::Dynamics::Euler)
+            throw std::invalid_argument("--smoother slp needs 'dynamics: euler' in " + scenario.file +
+                                        ": its LPs linearize the seed's Euler map (Eqs. 2.19-2.25), not the "
+                                        "zoh model of held inputs (use --smoother ipopt)");
+    }
+
     bool SmoothingStage::run(const FormationSetup &setup, const ompl::geometric::PathGeometric &path,
                              const std::string &dir, const ProgressLog &log)
     {
@@ -103,10 +111,7 @@ namespace ompl_formation::apps
         else
         {
             std::unique_ptr<Smoother> smoother;
-            if (smoother_ == "slp" && initial.model().type() != Scenario::Dynamics::Euler)
-                throw std::invalid_argument("--smoother slp needs 'dynamics: euler' in " + setup.getScenario().file +
-                                            ": its LPs linearize the seed's Euler map (Eqs. 2.19-2.25), not the " +
-                                            initial.model().name() + " model");
+            checkScenario(setup.getScenario());
             if (smoother_ == "slp")
                 smoother = withDecomposition(std::make_unique<SlpSmoother>(setup), decomposition_,
                                              initial.numSpacecraft());
@@ -161,7 +166,10 @@ namespace ompl_formation::apps
         if (!result_)
         {
             json.null("smoothing_time_s").null("cost_before").null("cost_after").null("cost_lower_bound");
-            json.null("min_margin_fine").null("min_margin_certified").null("max_dynamics_residual").null("smoother_status");
+            json.null("min_margin_fine")
+                .null("min_margin_certified")
+                .null("max_dynamics_residual")
+                .null("smoother_status");
             return;
         }
         const SmoothingResult &r = *result_;
