@@ -66,7 +66,9 @@ namespace ompl_formation
 
         /** \brief Joint, per-spacecraft or automatic; default Automatic, which takes, by the measurements
             of docs/smoothing.md (Results): up to getScreeningLimit() spacecraft (8) the joint NLP with every
-            row (the fastest there); up to getJointLimit() (16) the joint NLP in rounds of lazily added
+            row (the fastest there); up to getJointLimit() (16 under EulerDynamics, 8 under ZohDynamics,
+            whose joint NLP on crossing_16 did not converge in 120 s where its sweeps took 98 s) the joint
+            NLP in rounds of lazily added
             rows screened with a trust region of getLazyTrustRegion() (against the joint NLP with every
             row: the same cost and 1.25-1.8x faster on star_rotation_16 and diagonal_to_star_16, 1.3x
             slower and 0.7% costlier on crossing_16); above, the seed's per-spacecraft sweeps, each
@@ -76,9 +78,10 @@ namespace ompl_formation
         void setDecomposition(Decomposition decomposition) { decomposition_ = decomposition; }
         /** \brief See setDecomposition(). */
         Decomposition getDecomposition() const { return decomposition_; }
-        /** \brief The decomposition used for \a numSpacecraft spacecraft (Automatic resolved; Joint
-            also stands for its lazy-row rounds). */
-        Decomposition decompositionFor(unsigned int numSpacecraft) const;
+        /** \brief The decomposition used for \a numSpacecraft spacecraft of trajectories of the dynamics
+            model \a dynamics (Automatic resolved; Joint also stands for its lazy-row rounds). */
+        Decomposition decompositionFor(unsigned int numSpacecraft,
+                                       Scenario::Dynamics dynamics = Scenario::Dynamics::Zoh) const;
         /** \brief Automatic only: the most spacecraft smoothed jointly with every row; default 8. */
         void setScreeningLimit(unsigned int spacecraft) { screeningLimit_ = spacecraft; }
         /** \brief See setScreeningLimit(). */
@@ -87,10 +90,15 @@ namespace ompl_formation
         void setLazyTrustRegion(double length);
         /** \brief See setLazyTrustRegion(). */
         double getLazyTrustRegion() const { return lazyTrustRegion_; }
-        /** \brief Automatic only: the most spacecraft smoothed jointly (with lazy rows); default 16. */
+        /** \brief Automatic only: the most spacecraft smoothed jointly (with lazy rows); default 0, the
+            model's: 16 under EulerDynamics, 8 under ZohDynamics (see setDecomposition()). */
         void setJointLimit(unsigned int spacecraft) { jointLimit_ = spacecraft; }
-        /** \brief See setJointLimit(). */
-        unsigned int getJointLimit() const { return jointLimit_; }
+        /** \brief The joint limit in force for trajectories of the model \a dynamics (see setJointLimit()).
+         */
+        unsigned int getJointLimit(Scenario::Dynamics dynamics = Scenario::Dynamics::Zoh) const
+        {
+            return jointLimit_ > 0 ? jointLimit_ : dynamics == Scenario::Dynamics::Zoh ? 8 : 16;
+        }
         /** \brief Joint only: the trust region that makes constraint screening safe, length units
             (infinite: one NLP with every constraint at every point). Each round solves the NLP with every
             position coordinate within this of the round's start and every quaternion component within
@@ -224,7 +232,7 @@ namespace ompl_formation
         int maxIterations_{3000};
         Decomposition decomposition_{Decomposition::Automatic};
         unsigned int screeningLimit_{8};
-        unsigned int jointLimit_{16};
+        unsigned int jointLimit_{0};
         double lazyTrustRegion_{1.0};
         int maxSweeps_{50};
         double trustRegion_{std::numeric_limits<double>::infinity()};

@@ -52,9 +52,10 @@ namespace ompl_formation
         /** \brief See setAcceptanceTolerance(). */
         double getAcceptanceTolerance() const { return tolerance_; }
 
-        /** \brief How many times smooth() re-solves with a tightened safety margin when the optimizer's
-            trajectory violates a true constraint between the points (the seed's observation of
-            section 2.5): attempt a uses the margin max(0.01, 2 s) 2^a (at most 0.5), s the scenario's;
+        /** \brief How many times smooth() re-solves with a tightened safety margin when the optimizer
+            converged to a trajectory whose certified margin between the points is negative (the seed's
+            observation of section 2.5; an optimizer stopped by its iteration or time limit is not
+            retried): attempt a uses the margin max(0.01, 2 s) 2^a (at most 0.5), s the scenario's;
             default 2. SmoothingResult::fallback records each retry. */
         void setMarginRetries(unsigned int retries);
         /** \brief See setMarginRetries(). */

@@ -180,11 +180,12 @@ namespace ompl_formation
         maxRounds_ = rounds;
     }
 
-    IpoptSmoother::Decomposition IpoptSmoother::decompositionFor(unsigned int numSpacecraft) const
+    IpoptSmoother::Decomposition IpoptSmoother::decompositionFor(unsigned int numSpacecraft,
+                                                                 Scenario::Dynamics dynamics) const
     {
         if (decomposition_ != Decomposition::Automatic)
             return decomposition_;
-        return numSpacecraft <= jointLimit_ ? Decomposition::Joint : Decomposition::PerSpacecraft;
+        return numSpacecraft <= getJointLimit(dynamics) ? Decomposition::Joint : Decomposition::PerSpacecraft;
     }
 
     void IpoptSmoother::setLazyTrustRegion(double length)
@@ -318,7 +319,7 @@ namespace ompl_formation
             region = lazyTrustRegion_;
             boxed = false;
         }
-        if (decompositionFor(numSpacecraft) == Decomposition::PerSpacecraft)
+        if (decompositionFor(numSpacecraft, initial.model().type()) == Decomposition::PerSpacecraft)
             return sweeps(session, initial, region);
         if (!std::isfinite(region))
             return session.solve(initial, SmootherNlp::Scope::unscreened(everyone, initial, constraints()),

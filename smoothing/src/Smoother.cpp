@@ -66,7 +66,9 @@ namespace ompl_formation
             if (!candidate)
                 break;
             check = verifier_.verify(candidate->trajectory);
-            if (check->minMarginCertified >= 0.0 || attempt >= marginRetries_)
+            // A retry is for a converged optimum that leaves the safety margin between the points; an
+            // optimizer stopped by its limits would only be stopped again.
+            if (check->minMarginCertified >= 0.0 || attempt >= marginRetries_ || !candidate->converged)
                 break;
             Scenario tightened = scenario_;
             tightened.safetyMargin = std::min(0.5, std::max(0.01, 2.0 * scenario_.safetyMargin) *

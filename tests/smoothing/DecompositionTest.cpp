@@ -162,10 +162,15 @@ TEST_CASE("Automatic decomposition: joint up to the joint limit (16), per spacec
     using D = IpoptSmoother::Decomposition;
     CHECK(smoother.getDecomposition() == D::Automatic);
     CHECK(smoother.getScreeningLimit() == 8);
-    CHECK(smoother.getJointLimit() == 16);
+    // The model's joint limit: 16 under Euler, 8 under zoh (its joint NLP is the slower one).
+    const auto euler = Scenario::Dynamics::Euler;
+    CHECK(smoother.getJointLimit(euler) == 16);
+    CHECK(smoother.getJointLimit() == 8);
+    CHECK(smoother.decompositionFor(8, euler) == D::Joint);
+    CHECK(smoother.decompositionFor(16, euler) == D::Joint);
+    CHECK(smoother.decompositionFor(17, euler) == D::PerSpacecraft);
     CHECK(smoother.decompositionFor(8) == D::Joint);
-    CHECK(smoother.decompositionFor(16) == D::Joint);
-    CHECK(smoother.decompositionFor(17) == D::PerSpacecraft);
+    CHECK(smoother.decompositionFor(9) == D::PerSpacecraft);
     smoother.setJointLimit(2);
     CHECK(smoother.decompositionFor(3) == D::PerSpacecraft);
     smoother.setDecomposition(D::Joint);

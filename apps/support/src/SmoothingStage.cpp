@@ -22,7 +22,7 @@ namespace ompl_formation::apps
         /** Sets \a smoother's decomposition from \a choice ("joint", "spacecraft", or "" for its default)
             and writes back into \a choice the one it uses for \a numSpacecraft. */
         std::unique_ptr<Smoother> withDecomposition(std::unique_ptr<SlpSmoother> smoother,
-                                                    std::string &choice, unsigned int)
+                                                    std::string &choice, const Trajectory &)
         {
             using Decomposition = SlpSmoother::Decomposition;
             if (!choice.empty())
@@ -32,16 +32,19 @@ namespace ompl_formation::apps
             return smoother;
         }
 
-        /** See the SlpSmoother overload; Ipopt's default (Automatic) depends on \a numSpacecraft. */
+        /** See the SlpSmoother overload; Ipopt's default (Automatic) depends on the size and the dynamics
+            model of \a initial. */
         std::unique_ptr<Smoother> withDecomposition(std::unique_ptr<IpoptSmoother> smoother,
-                                                    std::string &choice, unsigned int numSpacecraft)
+                                                    std::string &choice, const Trajectory &initial)
         {
             using Decomposition = IpoptSmoother::Decomposition;
             if (!choice.empty())
                 smoother->setDecomposition(choice == "spacecraft" ? Decomposition::PerSpacecraft
                                                                   : Decomposition::Joint);
-            choice =
-                smoother->decompositionFor(numSpacecraft) == Decomposition::Joint ? "joint" : "spacecraft";
+            choice = smoother->decompositionFor(initial.numSpacecraft(), initial.model().type()) ==
+                             Decomposition::Joint
+                         ? "joint"
+                         : "spacecraft";
             return smoother;
         }
     }  // namespace
@@ -113,11 +116,9 @@ namespace ompl_formation::apps
             std::unique_ptr<Smoother> smoother;
             checkScenario(setup.getScenario());
             if (smoother_ == "slp")
-                smoother = withDecomposition(std::make_unique<SlpSmoother>(setup), decomposition_,
-                                             initial.numSpacecraft());
+                smoother = withDecomposition(std::make_unique<SlpSmoother>(setup), decomposition_, initial);
             else
-                smoother = withDecomposition(std::make_unique<IpoptSmoother>(setup), decomposition_,
-                                             initial.numSpacecraft());
+                smoother = withDecomposition(std::make_unique<IpoptSmoother>(setup), decomposition_, initial);
             smoother->setCostType(cost_);
             smoother->setProgressCallback(
                 [this, &log](int iteration, double cost, double infeasibility)
