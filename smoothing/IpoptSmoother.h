@@ -185,7 +185,9 @@ namespace ompl_formation
         int getMumpsMemPercent() const { return mumpsMemPercent_; }
 
         /** \brief Whether smooth() makes glibc keep freed memory in the process heap (mallopt
-            M_MMAP_THRESHOLD and M_TRIM_THRESHOLD 1 GiB, process-wide and from then on); default true. MUMPS
+            M_MMAP_THRESHOLD and M_TRIM_THRESHOLD 1 GiB, process-wide and from then on); default false: a
+            library does not change its host's allocator unasked (formation-plan, which owns its process,
+            opts in). MUMPS
             allocates its workspace anew at every factorization; with glibc's defaults a block over 32 MiB
             is mapped at malloc and unmapped at free, so each factorization faults its whole workspace in
             again (crossing_16, joint NLP with every row: 2.6 million page faults, 17 s of 81 s in the
@@ -249,7 +251,7 @@ namespace ompl_formation
         bool exactHessian_{true};
         int mumpsPivotOrder_{-1};
         int mumpsMemPercent_{20};
-        bool retainHeap_{true};
+        bool retainHeap_{false};
         std::vector<std::pair<std::string, std::string>> stringOptions_;
         std::vector<std::pair<std::string, int>> integerOptions_;
         std::vector<std::pair<std::string, double>> numericOptions_;

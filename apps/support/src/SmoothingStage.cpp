@@ -118,7 +118,11 @@ namespace ompl_formation::apps
             if (smoother_ == "slp")
                 smoother = withDecomposition(std::make_unique<SlpSmoother>(setup), decomposition_, initial);
             else
-                smoother = withDecomposition(std::make_unique<IpoptSmoother>(setup), decomposition_, initial);
+            {
+                auto ipopt = std::make_unique<IpoptSmoother>(setup);
+                ipopt->setRetainHeap(true);  // the program owns its process (IpoptSmoother::setRetainHeap())
+                smoother = withDecomposition(std::move(ipopt), decomposition_, initial);
+            }
             smoother->setCostType(cost_);
             smoother->setProgressCallback(
                 [this, &log](int iteration, double cost, double infeasibility)
