@@ -30,12 +30,8 @@ namespace ompl_formation
     {
       public:
         /** \brief How the NLP is split. */
-        enum class Decomposition
-        {
-            Joint,          ///< one NLP over every spacecraft (the coupled constraints' exact optimum)
-            PerSpacecraft,  ///< the seed's: one NLP per spacecraft, the others fixed, swept in order
-            Automatic       ///< by size: see setDecomposition()
-        };
+        /** \brief See ompl_formation::Decomposition. */
+        using Decomposition = ompl_formation::Decomposition;
 
         /** \brief Smoother for the problem of \a setup. */
         explicit IpoptSmoother(const FormationSetup &setup);
@@ -75,13 +71,13 @@ namespace ompl_formation
             spacecraft's NLP in rounds of lazily added rows screened the same way (from 32 on the joint NLP
             does not finish its first iterations in the time limit: its factorization grows like N^3).
             Joint uses getTrustRegion() and getBoxedRounds() as set, PerSpacecraft getTrustRegion(). */
-        void setDecomposition(Decomposition decomposition) { decomposition_ = decomposition; }
+        void setDecomposition(Decomposition decomposition) override { decomposition_ = decomposition; }
         /** \brief See setDecomposition(). */
         Decomposition getDecomposition() const { return decomposition_; }
         /** \brief The decomposition used for \a numSpacecraft spacecraft of trajectories of the dynamics
             model \a dynamics (Automatic resolved; Joint also stands for its lazy-row rounds). */
         Decomposition decompositionFor(unsigned int numSpacecraft,
-                                       Scenario::Dynamics dynamics = Scenario::Dynamics::Zoh) const;
+                                       Scenario::Dynamics dynamics = Scenario::Dynamics::Zoh) const override;
         /** \brief Automatic only: the most spacecraft smoothed jointly with every row; default 8. */
         void setScreeningLimit(unsigned int spacecraft) { screeningLimit_ = spacecraft; }
         /** \brief See setScreeningLimit(). */

@@ -35,11 +35,8 @@ namespace ompl_formation
     {
       public:
         /** \brief How the LPs are split. */
-        enum class Decomposition
-        {
-            PerSpacecraft,  ///< one LP per spacecraft, the others fixed, swept in order (the seed)
-            Joint           ///< one LP over all spacecraft
-        };
+        /** \brief See ompl_formation::Decomposition; Automatic is the seed's PerSpacecraft. */
+        using Decomposition = ompl_formation::Decomposition;
 
         /** \brief GLPK's algorithm. */
         enum class LpMethod
@@ -91,9 +88,16 @@ namespace ompl_formation
         double getTimeLimit() const { return timeLimit_; }
 
         /** \brief Per-spacecraft (seed) or joint LPs; default PerSpacecraft. */
-        void setDecomposition(Decomposition decomposition) { decomposition_ = decomposition; }
+        void setDecomposition(Decomposition decomposition) override { decomposition_ = decomposition; }
         /** \brief See setDecomposition(). */
         Decomposition getDecomposition() const { return decomposition_; }
+        /** \brief Joint if set so, else the seed's PerSpacecraft (whatever the size and model). */
+        Decomposition decompositionFor(unsigned int,
+                                       Scenario::Dynamics = Scenario::Dynamics::Zoh) const override
+        {
+            return decomposition_ == Decomposition::Joint ? Decomposition::Joint
+                                                          : Decomposition::PerSpacecraft;
+        }
 
         /** \brief GLPK algorithm; default Simplex (measured faster and more robust than glp_interior on
             these degenerate LPs, docs/smoothing.md). */

@@ -1,6 +1,7 @@
 #ifndef OMPL_FORMATION_SMOOTHING_SMOOTHER_
 #define OMPL_FORMATION_SMOOTHING_SMOOTHER_
 
+#include "ompl_formation/smoothing/Decomposition.h"
 #include "ompl_formation/smoothing/SmoothingResult.h"
 #include "ompl_formation/smoothing/TrajectoryVerifier.h"
 #include "ompl_formation/spaces/FormationSetup.h"
@@ -35,6 +36,17 @@ namespace ompl_formation
             q(K) its ends; rest at the start is imposed by r(1) = r(0), q(1) = q(0)).
             \throws std::invalid_argument if \a initial has the wrong spacecraft count or K < 2. */
         SmoothingResult smooth(const Trajectory &initial);
+
+        /** \brief How the problem is split over the spacecraft; each smoother's default is its own (a
+            smoother that does not split ignores it). */
+        virtual void setDecomposition(Decomposition) {}
+        /** \brief The decomposition used for \a numSpacecraft spacecraft of trajectories of the model
+            \a dynamics (Automatic resolved); Joint for a smoother that does not split. */
+        virtual Decomposition decompositionFor(unsigned int /*numSpacecraft*/,
+                                               Scenario::Dynamics /*dynamics*/ = Scenario::Dynamics::Zoh) const
+        {
+            return Decomposition::Joint;
+        }
 
         /** \brief Cost minimized; default CostType::L1 (seed Eq. 2.30). */
         void setCostType(CostType cost) { cost_ = cost; }

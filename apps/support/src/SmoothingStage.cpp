@@ -20,32 +20,16 @@ namespace ompl_formation::apps
         constexpr double dynamicsTolerance = 1e-6;
 
         /** Sets \a smoother's decomposition from \a choice ("joint", "spacecraft", or "" for its default)
-            and writes back into \a choice the one it uses for \a numSpacecraft. */
-        std::unique_ptr<Smoother> withDecomposition(std::unique_ptr<SlpSmoother> smoother,
-                                                    std::string &choice, const Trajectory &)
+            and writes back into \a choice the one it uses for \a initial (its size and dynamics model). */
+        void chooseDecomposition(Smoother &smoother, std::string &choice, const Trajectory &initial)
         {
-            using Decomposition = SlpSmoother::Decomposition;
             if (!choice.empty())
-                smoother->setDecomposition(choice == "spacecraft" ? Decomposition::PerSpacecraft
-                                                                  : Decomposition::Joint);
-            choice = smoother->getDecomposition() == Decomposition::Joint ? "joint" : "spacecraft";
-            return smoother;
-        }
-
-        /** See the SlpSmoother overload; Ipopt's default (Automatic) depends on the size and the dynamics
-            model of \a initial. */
-        std::unique_ptr<Smoother> withDecomposition(std::unique_ptr<IpoptSmoother> smoother,
-                                                    std::string &choice, const Trajectory &initial)
-        {
-            using Decomposition = IpoptSmoother::Decomposition;
-            if (!choice.empty())
-                smoother->setDecomposition(choice == "spacecraft" ? Decomposition::PerSpacecraft
-                                                                  : Decomposition::Joint);
-            choice = smoother->decompositionFor(initial.numSpacecraft(), initial.model().type()) ==
+                smoother.setDecomposition(choice == "spacecraft" ? Decomposition::PerSpacecraft
+                                                                 : Decomposition::Joint);
+            choice = smoother.decompositionFor(initial.numSpacecraft(), initial.model().type()) ==
                              Decomposition::Joint
                          ? "joint"
                          : "spacecraft";
-            return smoother;
         }
     }  // namespace
 
@@ -116,13 +100,14 @@ namespace ompl_formation::apps
             std::unique_ptr<Smoother> smoother;
             checkScenario(setup.getScenario());
             if (smoother_ == "slp")
-                smoother = withDecomposition(std::make_unique<SlpSmoother>(setup), decomposition_, initial);
+                smoother = std::make_unique<SlpSmoother>(setup);
             else
             {
                 auto ipopt = std::make_unique<IpoptSmoother>(setup);
                 ipopt->setRetainHeap(true);  // the program owns its process (IpoptSmoother::setRetainHeap())
-                smoother = withDecomposition(std::move(ipopt), decomposition_, initial);
+                smoother = std::move(ipopt);
             }
+            chooseDecomposition(*smoother, decomposition_, initial);
             smoother->setCostType(cost_);
             smoother->setProgressCallback(
                 [this, &log](int iteration, double cost, double infeasibility)
