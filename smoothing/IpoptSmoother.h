@@ -63,8 +63,8 @@ namespace ompl_formation
         /** \brief Joint, per-spacecraft or automatic; default Automatic, which takes, by the measurements
             of docs/smoothing.md (Results): up to getScreeningLimit() spacecraft (8) the joint NLP with every
             row (the fastest there); up to getJointLimit() (16 under EulerDynamics, 8 under ZohDynamics,
-            whose joint NLP on crossing_16 did not converge in 120 s where its sweeps took 98 s) the joint
-            NLP in rounds of lazily added
+            whose joint NLP on crossing_16 did not converge in 120 s where its sweeps took 95 s; under
+            zoh the sweeps keep every row up to 16 spacecraft) the joint NLP in rounds of lazily added
             rows screened with a trust region of getLazyTrustRegion() (against the joint NLP with every
             row: the same cost and 1.25-1.8x faster on star_rotation_16 and diagonal_to_star_16, 1.3x
             slower and 0.7% costlier on crossing_16); above, the seed's per-spacecraft sweeps, each
