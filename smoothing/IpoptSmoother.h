@@ -63,8 +63,8 @@ namespace ompl_formation
         /** \brief Joint, per-spacecraft or automatic; default Automatic, which takes, by the measurements
             of docs/smoothing.md (Results): up to getScreeningLimit() spacecraft (8) the joint NLP with every
             row (the fastest there); up to getJointLimit() (16 under EulerDynamics, 8 under ZohDynamics,
-            whose joint NLP on crossing_16 did not converge in 120 s where its sweeps took 95 s; under
-            zoh the sweeps keep every row up to 16 spacecraft) the joint NLP in rounds of lazily added
+            whose joint NLP on crossing_16 did not converge in 120 s where its sweeps took 95 s; the
+            sweeps keep every row up to getSweepRowLimit()) the joint NLP in rounds of lazily added
             rows screened with a trust region of getLazyTrustRegion() (against the joint NLP with every
             row: the same cost and 1.25-1.8x faster on star_rotation_16 and diagonal_to_star_16, 1.3x
             slower and 0.7% costlier on crossing_16); above, the seed's per-spacecraft sweeps, each
@@ -82,6 +82,17 @@ namespace ompl_formation
         void setScreeningLimit(unsigned int spacecraft) { screeningLimit_ = spacecraft; }
         /** \brief See setScreeningLimit(). */
         unsigned int getScreeningLimit() const { return screeningLimit_; }
+        /** \brief Automatic only: the most spacecraft whose sweeps keep every row (above, lazy rows);
+            default 0, the model's: 16 under ZohDynamics, where every row won (crossing_16 converged in
+            95 s to 29.14 against 47.6 at the 120 s limit with lazy rows; diagonal_to_star_16 14.4 s
+            against 10.0 s and star_rotation_16 2.9 s against 1.7 s, the same costs), none under
+            EulerDynamics. */
+        void setSweepRowLimit(unsigned int spacecraft) { sweepRowLimit_ = spacecraft; }
+        /** \brief The sweep row limit in force for the model \a dynamics (see setSweepRowLimit()). */
+        unsigned int getSweepRowLimit(Scenario::Dynamics dynamics = Scenario::Dynamics::Zoh) const
+        {
+            return sweepRowLimit_ > 0 ? sweepRowLimit_ : dynamics == Scenario::Dynamics::Zoh ? 16 : 0;
+        }
         /** \brief Automatic only: the trust region (length units) that screens the lazy rows; default 1. */
         void setLazyTrustRegion(double length);
         /** \brief See setLazyTrustRegion(). */
@@ -231,6 +242,7 @@ namespace ompl_formation
         Decomposition decomposition_{Decomposition::Automatic};
         unsigned int screeningLimit_{8};
         unsigned int jointLimit_{0};
+        unsigned int sweepRowLimit_{0};
         double lazyTrustRegion_{1.0};
         int maxSweeps_{50};
         double trustRegion_{std::numeric_limits<double>::infinity()};

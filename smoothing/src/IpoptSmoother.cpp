@@ -314,11 +314,10 @@ namespace ompl_formation
         std::iota(everyone.begin(), everyone.end(), 0u);
         double region = trustRegion_;
         bool boxed = boxedRounds_;
-        // Automatic: lazy rows above the screening limit, except for the zoh sweeps up to Euler's joint
-        // limit (16), where every row won: crossing_16 converged in 95 s to 29.14 against 47.6 at the
-        // 120 s limit with lazy rows (diagonal_to_star_16 14.4 s against 10.0 s, star_rotation_16
-        // 2.9 s against 1.7 s, the same costs).
-        const bool everyRowSweeps = zoh && numSpacecraft <= getJointLimit(Scenario::Dynamics::Euler);
+        // Automatic: lazy rows above the screening limit, except for sweeps up to getSweepRowLimit().
+        const Scenario::Dynamics model = initial.model().type();
+        const bool everyRowSweeps = decompositionFor(numSpacecraft, model) == Decomposition::PerSpacecraft &&
+                                    numSpacecraft <= getSweepRowLimit(model);
         if (decomposition_ == Decomposition::Automatic && numSpacecraft > screeningLimit_ && !everyRowSweeps)
         {
             region = lazyTrustRegion_;

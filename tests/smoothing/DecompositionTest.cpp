@@ -106,6 +106,7 @@ TEST_CASE(
                           {
                               s.setScreeningLimit(1);
                               s.setJointLimit(1);
+                              s.setSweepRowLimit(1);  // zoh keeps every row up to 16 by default
                               s.setWarmStarts(warm);
                           });
         };
@@ -171,6 +172,8 @@ TEST_CASE("Automatic decomposition: joint up to the joint limit (16), per spacec
     CHECK(smoother.decompositionFor(17, euler) == D::PerSpacecraft);
     CHECK(smoother.decompositionFor(8) == D::Joint);
     CHECK(smoother.decompositionFor(9) == D::PerSpacecraft);
+    CHECK(smoother.getSweepRowLimit() == 16);
+    CHECK(smoother.getSweepRowLimit(euler) == 0);
     smoother.setJointLimit(2);
     CHECK(smoother.decompositionFor(3) == D::PerSpacecraft);
     smoother.setDecomposition(D::Joint);
