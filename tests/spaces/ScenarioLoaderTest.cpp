@@ -77,6 +77,20 @@ TEST_CASE("a valid scenario loads", "[scenario]")
     CHECK(s.buildConstraints().size() == 3);  // one pair + two pointing
 }
 
+TEST_CASE("the dynamics key: zoh by default, euler on request, nothing else", "[scenario]")
+{
+    using Catch::Matchers::Contains;
+    CHECK(ScenarioLoader::parse(valid, "pair.yaml").dynamics == Scenario::Dynamics::Zoh);
+    CHECK(ScenarioLoader::parse(replaced("collision_radius: 2", "collision_radius: 2\ndynamics: euler"),
+                                "e.yaml")
+              .dynamics == Scenario::Dynamics::Euler);
+    CHECK(
+        ScenarioLoader::parse(replaced("collision_radius: 2", "collision_radius: 2\ndynamics: zoh"), "z.yaml")
+            .dynamics == Scenario::Dynamics::Zoh);
+    CHECK_THAT(errorOf(replaced("collision_radius: 2", "collision_radius: 2\ndynamics: rk4")),
+               Contains("bad.yaml:6: field 'dynamics': expected zoh or euler, got 'rk4'"));
+}
+
 TEST_CASE("bad scenario files name file, line and field", "[scenario]")
 {
     using Catch::Matchers::Contains;
