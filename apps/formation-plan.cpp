@@ -78,8 +78,7 @@ namespace
         add("decomposition", po::value(&o.decomposition),
             "joint|spacecraft: one NLP/LP over all spacecraft, or the seed's one per spacecraft swept "
             "(default: ipopt joint up to 8 spacecraft and spacecraft above under zoh, joint up to 16 under "
-            "euler; "
-            "slp spacecraft)");
+            "euler; slp spacecraft)");
         add("out", po::value(&o.out)->default_value(o.out), "output directory");
         add("quiet,q", "print only errors");
         po::variables_map vm;

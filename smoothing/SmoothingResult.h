@@ -31,9 +31,6 @@ namespace ompl_formation
         int iterations{0};
         /** \brief verification.minMarginFine of the returned trajectory (a sample). */
         double minMarginFine{0.0};
-        /** \brief verification.minMarginCertified of the returned trajectory: a proven lower bound of
-            the true margin over its continuous motion. */
-        double minMarginCertified{0.0};
         /** \brief verification.maxDynamicsResidual of the returned trajectory. */
         double maxDynamicsResidual{0.0};
         /** \brief Full check of the returned trajectory. */

@@ -24,7 +24,9 @@ namespace ompl_formation::apps
         SmoothingStage(std::string smoother, const std::string &cost, std::string decomposition = "");
 
         /** \brief Checks that the smoother can run on \a scenario's dynamics model (the SLP smoother's LPs
-            linearize the Euler map only). \throws std::invalid_argument naming the file if not. */
+            linearize the Euler map only): the program calls it before planning, run() does not repeat it
+            (SlpSmoother refuses a zoh trajectory itself). \throws std::invalid_argument naming the file if
+            not. */
         void checkScenario(const Scenario &scenario) const;
 
         /** \brief Runs on \a path of \a setup, printing progress to \a log, writing trajectory.csv and

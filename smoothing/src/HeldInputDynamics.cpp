@@ -1,5 +1,7 @@
 #include "ompl_formation/smoothing/HeldInputDynamics.h"
 
+#include "ompl_formation/smoothing/DiscreteDynamics.h"
+
 #include <unsupported/Eigen/AutoDiff>
 
 #include <Eigen/Eigenvalues>
@@ -137,12 +139,9 @@ namespace ompl_formation
     Eigen::Vector4d HeldInputDynamics::compose(const Eigen::Vector4d &a, const Eigen::Vector4d &b,
                                                Eigen::Matrix4d *da, Eigen::Matrix4d *db)
     {
-        // a * b = L(a) b = R(b) a, with (x, y, z, w) ordering.
-        Eigen::Matrix4d left, right;
-        left << a(3), -a(2), a(1), a(0),  //
-            a(2), a(3), -a(0), a(1),      //
-            -a(1), a(0), a(3), a(2),      //
-            -a(0), -a(1), -a(2), a(3);
+        // a * b = L(a) b = R(b) a, with (x, y, z, w) ordering; L(a) is Q(a) of Eq. 2.25.
+        const Eigen::Matrix4d left = DiscreteDynamics::rateMatrix(a);
+        Eigen::Matrix4d right;
         right << b(3), b(2), -b(1), b(0),  //
             -b(2), b(3), b(0), b(1),       //
             b(1), -b(0), b(3), b(2),       //

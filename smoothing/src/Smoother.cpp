@@ -133,7 +133,6 @@ namespace ompl_formation
             result.fallback = retries + (result.fallback.empty() ? "" : "; ") + result.fallback;
         result.costAfter = SmoothingCost::evaluate(result.trajectory, cost_);
         result.minMarginFine = result.verification.minMarginFine;
-        result.minMarginCertified = result.verification.minMarginCertified;
         result.maxDynamicsResidual = result.verification.maxDynamicsResidual;
         result.feasible = result.verification.ok(tolerance_);
         result.smoothingTimeS =

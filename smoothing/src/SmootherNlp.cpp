@@ -188,8 +188,10 @@ namespace ompl_formation
             for (unsigned int i = 0; i < numSpacecraft_; ++i)
                 snapshots_[k].set(i, solution_.at(k, i).position, solution_.at(k, i).attitude);
         }
-        (zoh_ ? rotations_.resize(static_cast<std::size_t>(numSteps_) * numFree_)
-              : inputs_.resize(static_cast<std::size_t>(numSteps_) * numFree_));
+        if (zoh_)
+            rotations_.resize(static_cast<std::size_t>(numSteps_) * numFree_);
+        else
+            inputs_.resize(static_cast<std::size_t>(numSteps_) * numFree_);
         buildStructure();
         buildHessianStructure();
     }
@@ -854,10 +856,9 @@ namespace ompl_formation
 
     Eigen::Matrix<double, 3, 4> SmootherNlp::goalRows(unsigned int s) const
     {
-        const Eigen::Quaterniond &goal = solution_.at(numSteps_, free_[s]).attitude;
-        Eigen::Matrix4d left;
-        HeldInputDynamics::compose(goal.conjugate().coeffs(), Eigen::Vector4d::Zero(), nullptr, &left);
-        return left.topRows<3>();
+        // conj(goal) * q = Q(conj(goal)) q (Eq. 2.25's matrix); the goal is the initial trajectory's end.
+        const Eigen::Quaterniond &goal = initial_.at(numSteps_, free_[s]).attitude;
+        return DiscreteDynamics::rateMatrix(goal.conjugate().coeffs()).topRows<3>();
     }
 
     void SmootherNlp::zohRows(const double *x, double *g, std::size_t &row) const

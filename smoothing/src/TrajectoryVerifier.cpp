@@ -46,6 +46,32 @@ namespace ompl_formation
             return std::max((lower - r).cwiseMax(0.0).maxCoeff(), (r - upper).cwiseMax(0.0).maxCoeff());
         }
 
+        /** \a v, with NaN (an undefined margin or bound) as -infinity: it proves nothing. */
+        double orNegativeInfinity(double v)
+        {
+            return std::isnan(v) ? -std::numeric_limits<double>::infinity() : v;
+        }
+
+        /** Sets the spacecraft \a spacecraft of \a snapshot to their configurations at the middle of the
+            fractions [s0, s1] of step \a k, and their entries of \a translation and \a rotation to the
+            model's bounds of their motion over it (DynamicsModel::motionBound()). */
+        void configureInterval(const Trajectory &trajectory, unsigned int k, double s0, double s1,
+                               const std::vector<unsigned int> &spacecraft, FormationSnapshot &snapshot,
+                               std::vector<double> &translation, std::vector<double> &rotation)
+        {
+            const DynamicsModel &model = trajectory.model();
+            const double dt = trajectory.timeStep();
+            for (const unsigned int i : spacecraft)
+            {
+                const SpacecraftSample &from = trajectory.at(k, i), &to = trajectory.at(k + 1, i);
+                Eigen::Vector3d r;
+                Eigen::Quaterniond q;
+                model.between(trajectory.inertia(i), from, to, dt, 0.5 * (s0 + s1), r, q);
+                snapshot.set(i, r, q);
+                model.motionBound(trajectory.inertia(i), from, to, dt, s0, s1, translation[i], rotation[i]);
+            }
+        }
+
         /** The certified margin of one step of a trajectory: the interval's middle configuration and the
             model's motion bounds around it go into FormationConstraint::stepBound(), and intervals whose
             bound does not settle the question are bisected (branch and bound on the minimum margin). */
@@ -97,11 +123,11 @@ namespace ompl_formation
                     const Piece piece = stack_.back();
                     stack_.pop_back();
                     const double middle = 0.5 * (piece.s0 + piece.s1);
-                    evaluate(involved, k, piece.s0, piece.s1);
+                    configureInterval(trajectory_, k, piece.s0, piece.s1, involved, scratch_, translation_,
+                                      rotation_);
                     const double m = constraint.margin(scratch_, ConstraintLimit::True);
-                    double b = m - constraint.stepBound(scratch_, translation_, rotation_);
-                    if (std::isnan(b))
-                        b = -std::numeric_limits<double>::infinity();
+                    const double b =
+                        orNegativeInfinity(m - constraint.stepBound(scratch_, translation_, rotation_));
                     ++out.evaluations;
                     witness(out, m, middle);
                     bool leaf = settled(b);
@@ -135,8 +161,7 @@ namespace ompl_formation
             /** Records the margin \a m evaluated at fraction \a s (NaN counts as -infinity). */
             void witness(Outcome &out, double m, double s)
             {
-                if (std::isnan(m))
-                    m = -std::numeric_limits<double>::infinity();
+                m = orNegativeInfinity(m);
                 if (m < out.witnessed)
                 {
                     out.witnessed = m;
@@ -153,22 +178,6 @@ namespace ompl_formation
             bool settled(double bound) const
             {
                 return bound >= (worst_ < 0.0 ? worst_ - limits_.tolerance : 0.0);
-            }
-
-            void evaluate(const std::vector<unsigned int> &involved, unsigned int k, double s0, double s1)
-            {
-                const DynamicsModel &model = trajectory_.model();
-                const double dt = trajectory_.timeStep();
-                for (unsigned int i : involved)
-                {
-                    const SpacecraftSample &from = trajectory_.at(k, i), &to = trajectory_.at(k + 1, i);
-                    Eigen::Vector3d r;
-                    Eigen::Quaterniond q;
-                    model.between(trajectory_.inertia(i), from, to, dt, 0.5 * (s0 + s1), r, q);
-                    scratch_.set(i, r, q);
-                    model.motionBound(trajectory_.inertia(i), from, to, dt, s0, s1, translation_[i],
-                                      rotation_[i]);
-                }
             }
 
             struct Piece
@@ -224,7 +233,6 @@ namespace ompl_formation
     void TrajectoryVerifier::certify(const Trajectory &trajectory, TrajectoryVerification &result) const
     {
         const unsigned int n = trajectory.numSpacecraft(), last = trajectory.numSteps();
-        const DynamicsModel &model = trajectory.model();
         const double dt = trajectory.timeStep();
         result.minMarginCertified = std::numeric_limits<double>::infinity();
         result.minMarginWitnessed = std::numeric_limits<double>::infinity();
@@ -240,26 +248,20 @@ namespace ompl_formation
         FormationSnapshot middle;
         middle.resize(n);
         std::vector<double> translation(n, 0.0), rotation(n, 0.0);
+        std::vector<unsigned int> everyone(n);
+        for (unsigned int i = 0; i < n; ++i)
+            everyone[i] = i;
         StepCertifier certifier(trajectory, limits_);
         for (unsigned int k = 0; k < last; ++k)
         {
-            for (unsigned int i = 0; i < n; ++i)
-            {
-                const SpacecraftSample &from = trajectory.at(k, i), &to = trajectory.at(k + 1, i);
-                Eigen::Vector3d r;
-                Eigen::Quaterniond q;
-                model.between(trajectory.inertia(i), from, to, dt, 0.5, r, q);
-                middle.set(i, r, q);
-                model.motionBound(trajectory.inertia(i), from, to, dt, 0.0, 1.0, translation[i], rotation[i]);
-            }
+            configureInterval(trajectory, k, 0.0, 1.0, everyone, middle, translation, rotation);
             for (std::size_t c = 0; c < constraints_.size(); ++c)
             {
                 const FormationConstraint &constraint = *constraints_[c];
                 const double m = constraint.margin(middle, ConstraintLimit::True);
                 const double bound = m - constraint.stepBound(middle, translation, rotation);
                 const StepCertifier::Outcome out = certifier.refine(
-                    constraint, involved[c], k, std::isnan(m) ? -std::numeric_limits<double>::infinity() : m,
-                    std::isnan(bound) ? -std::numeric_limits<double>::infinity() : bound);
+                    constraint, involved[c], k, orNegativeInfinity(m), orNegativeInfinity(bound));
                 result.certificationEvaluations += out.evaluations;
                 if (out.incomplete)
                     ++result.certificationIncomplete;
@@ -319,6 +321,9 @@ namespace ompl_formation
                 SpacecraftSample next = a;
                 model.step(inertia, a, dt, next);
                 dynamics.offer((b.position - next.position).norm(), name + "(position)", i, k);
+                // The step's end as the model propagates it is in the box check too: it differs from the
+                // written point by the dynamics residual.
+                bounds.offer(excursion(next.position, lower_, upper_), "bounds", i, k);
                 dynamics.offer((b.velocity - next.velocity).norm(), name + "(velocity)", i, k);
                 dynamics.offer((b.rate - next.rate).norm(), name + "(rate)", i, k);
                 double attitudeError = 0.0;
@@ -349,27 +354,21 @@ namespace ompl_formation
             for (unsigned int k = 0; k <= last; ++k)
                 bounds.offer(excursion(trajectory.at(k, i).position, lower_, upper_), "bounds", i, k);
             // Between the points: under zoh a coordinate is r + v t + 1/2 T t^2, whose extreme inside the
-            // step is at its vertex t = -v / T; under euler it is linear, so the points hold the extremes
-            // (the step's end under zoh, the propagated point, is also checked: it differs from the
-            // written one by the dynamics residual).
-            for (unsigned int k = 0; k < last; ++k)
+            // step is at its vertex t = -v / T; under euler it is linear, so the points (and the
+            // propagated ends, above) hold the extremes.
+            for (unsigned int k = 0; k < last && !euler; ++k)
             {
                 const SpacecraftSample &a = trajectory.at(k, i), &b = trajectory.at(k + 1, i);
-                double fractions[4] = {1.0, 0.0, 0.0, 0.0};
-                unsigned int count = 1;
-                if (!euler)
-                    for (int c = 0; c < 3; ++c)
-                        if (a.force(c) != 0.0)
-                        {
-                            const double s = -a.velocity(c) / (a.force(c) * dt);
-                            if (s > 0.0 && s < 1.0)
-                                fractions[count++] = s;
-                        }
-                for (unsigned int j = 0; j < count; ++j)
+                for (int c = 0; c < 3; ++c)
                 {
+                    if (a.force(c) == 0.0)
+                        continue;
+                    const double s = -a.velocity(c) / (a.force(c) * dt);
+                    if (!(s > 0.0 && s < 1.0))
+                        continue;
                     Eigen::Vector3d r;
                     Eigen::Quaterniond q;
-                    model.between(inertia, a, b, dt, fractions[j], r, q);
+                    model.between(inertia, a, b, dt, s, r, q);
                     bounds.offer(excursion(r, lower_, upper_), "bounds", i, k);
                 }
             }

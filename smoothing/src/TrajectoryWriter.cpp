@@ -203,7 +203,7 @@ namespace ompl_formation
             w.field("smoothing_time_s", result->smoothingTimeS);
             w.field("iterations", result->iterations);
             w.field("min_margin_fine", result->minMarginFine);
-            w.field("min_margin_certified", result->minMarginCertified);
+            w.field("min_margin_certified", result->verification.minMarginCertified);
             w.field("worst_constraint", v.worstConstraint);
             w.field("worst_time", v.worstTime);
             w.field("max_dynamics_residual", result->maxDynamicsResidual);

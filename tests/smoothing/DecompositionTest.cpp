@@ -143,7 +143,7 @@ TEST_CASE(
                                      });
     INFO(r.status << ": " << r.fallback);
     CHECK(r.feasible);
-    CHECK(r.minMarginCertified >= 0.0);
+    CHECK(r.verification.minMarginCertified >= 0.0);
     CHECK(r.costAfter < r.costBefore);
     double moved = 0.0;
     for (unsigned int k = 2; k < initial.numSteps(); ++k)

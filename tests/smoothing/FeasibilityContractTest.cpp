@@ -43,8 +43,8 @@ namespace
     void checkContract(const SmoothingResult &r)
     {
         CHECK(r.feasible);
-        CHECK(r.minMarginCertified >= 0.0);
-        CHECK(r.minMarginFine >= r.minMarginCertified);
+        CHECK(r.verification.minMarginCertified >= 0.0);
+        CHECK(r.minMarginFine >= r.verification.minMarginCertified);
         CHECK(r.verification.ok(1e-6));
         CHECK(r.costAfter <= r.costBefore * (1.0 + 1e-6));
         CHECK(r.costAfter >= r.costLowerBound * (1.0 - 1e-6));

@@ -89,7 +89,6 @@ namespace ompl_formation::apps
             result.initialVerification = result.verification;
             result.feasible = result.verification.ok(dynamicsTolerance);
             result.minMarginFine = result.verification.minMarginFine;
-            result.minMarginCertified = result.verification.minMarginCertified;
             result.maxDynamicsResidual = result.verification.maxDynamicsResidual;
             result.status = "none";
             result.smoothingTimeS =
@@ -98,7 +97,6 @@ namespace ompl_formation::apps
         else
         {
             std::unique_ptr<Smoother> smoother;
-            checkScenario(setup.getScenario());
             if (smoother_ == "slp")
                 smoother = std::make_unique<SlpSmoother>(setup);
             else
@@ -168,7 +166,7 @@ namespace ompl_formation::apps
             .field("cost_after", r.costAfter)
             .field("cost_lower_bound", r.costLowerBound)
             .field("min_margin_fine", r.minMarginFine)
-            .field("min_margin_certified", r.minMarginCertified)
+            .field("min_margin_certified", r.verification.minMarginCertified)
             .field("max_dynamics_residual", r.maxDynamicsResidual)
             .field("smoother_status", r.status)
             .field("smoother_fallback", r.fallback)
