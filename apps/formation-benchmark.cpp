@@ -10,10 +10,10 @@
 #include "benchmark/SolutionPathSaver.h"
 #include "ompl_formation/planners/CountingStateSampler.h"
 #include "ompl_formation/planners/PlannerRegistry.h"
-#include "ompl_formation/spaces/AtomicFile.h"
-#include "ompl_formation/spaces/JsonWriter.h"
+#include "ompl_formation/common/AtomicFile.h"
+#include "ompl_formation/common/JsonWriter.h"
 #include "ompl_formation/spaces/ProblemFile.h"
-#include "ompl_formation/spaces/ScenarioError.h"
+#include "ompl_formation/common/ScenarioError.h"
 #include "support/CommandLine.h"
 #include "support/ProgressLog.h"
 

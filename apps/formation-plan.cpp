@@ -3,9 +3,9 @@
 // Exit codes: 0 solved and verified, 1 not solved within the limit, 2 bad input.
 #include "ompl_formation/planners/CountingStateSampler.h"
 #include "ompl_formation/planners/PlannerRegistry.h"
-#include "ompl_formation/spaces/AtomicFile.h"
+#include "ompl_formation/common/AtomicFile.h"
 #include "ompl_formation/spaces/FormationSetup.h"
-#include "ompl_formation/spaces/JsonWriter.h"
+#include "ompl_formation/common/JsonWriter.h"
 #include "ompl_formation/spaces/ProblemFile.h"
 #include "support/CommandLine.h"
 #include "support/PathWriter.h"

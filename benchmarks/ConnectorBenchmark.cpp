@@ -4,7 +4,7 @@
 // the command line.
 #include "ompl_formation/planners/ConnectorRRT.h"
 #include "ompl_formation/planners/CountingStateSampler.h"
-#include "ompl_formation/spaces/AtomicFile.h"
+#include "ompl_formation/common/AtomicFile.h"
 #include "ompl_formation/spaces/ProblemFile.h"
 
 #include <ompl/geometric/planners/rrt/RRTConnect.h>

@@ -1,6 +1,6 @@
 #include "CoverageMap.h"
 
-#include "ompl_formation/spaces/JsonWriter.h"
+#include "ompl_formation/common/JsonWriter.h"
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>

@@ -8,10 +8,10 @@
 #include "support/CommandLine.h"
 
 #include "ompl_formation/planners/PlannerRegistry.h"
-#include "ompl_formation/spaces/AtomicFile.h"
-#include "ompl_formation/spaces/JsonWriter.h"
+#include "ompl_formation/common/AtomicFile.h"
+#include "ompl_formation/common/JsonWriter.h"
 #include "ompl_formation/spaces/ProblemFile.h"
-#include "ompl_formation/spaces/ScenarioError.h"
+#include "ompl_formation/common/ScenarioError.h"
 
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>

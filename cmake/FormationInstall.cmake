@@ -2,12 +2,14 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-install(TARGETS ompl_formation EXPORT ompl_formationTargets
+get_property(formation_modules GLOBAL PROPERTY FORMATION_MODULES)
+list(TRANSFORM formation_modules PREPEND ompl_formation_ OUTPUT_VARIABLE formation_module_targets)
+install(TARGETS ompl_formation ${formation_module_targets} EXPORT ompl_formationTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-foreach(module spaces planners smoothing ocp)
+foreach(module ${formation_modules})
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ompl_formation/${module}
     FILES_MATCHING PATTERN "*.h" PATTERN "src" EXCLUDE)

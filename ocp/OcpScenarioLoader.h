@@ -2,7 +2,7 @@
 #define OMPL_FORMATION_OCP_OCP_SCENARIO_LOADER_
 
 #include "ompl_formation/ocp/OcpScenario.h"
-#include "ompl_formation/spaces/ScenarioError.h"
+#include "ompl_formation/common/ScenarioError.h"
 
 #include <string>
 

@@ -1,4 +1,5 @@
-target_sources(ompl_formation PRIVATE
+# ConnectorRRT and its local connectors (seed chapter 3), the planner registry.
+formation_add_module(planners
   src/ConnectorRRT.cpp
   src/CountingStateSampler.cpp
   src/DirectConnector.cpp
@@ -7,3 +8,4 @@ target_sources(ompl_formation PRIVATE
   src/PolytopeProjection.cpp
   src/PotentialConnector.cpp
   src/RandomConnector.cpp)
+target_link_libraries(ompl_formation_planners PUBLIC ompl_formation::spaces)

@@ -1,5 +1,5 @@
 # Trajectory smoother (issue 4, seed section 2.2.2); see docs/smoothing.md.
-target_sources(ompl_formation PRIVATE
+formation_add_module(smoothing
   src/DiscreteDynamics.cpp
   src/DynamicsModel.cpp
   src/EulerDynamics.cpp
@@ -15,6 +15,9 @@ target_sources(ompl_formation PRIVATE
   src/Trajectory.cpp
   src/TrajectoryVerifier.cpp
   src/TrajectoryWriter.cpp)
-# GLPK stays private: only src/SlpSmoother.cpp includes glpk.h.
-target_link_libraries(ompl_formation PRIVATE ${GLPK_LIBRARY})
-target_include_directories(ompl_formation PRIVATE ${GLPK_INCLUDE_DIR})
+# Ipopt and GLPK stay private: only the solver adapters in src/ include them.
+target_link_libraries(ompl_formation_smoothing
+  PUBLIC ompl_formation::spaces
+  PRIVATE PkgConfig::IPOPT ${GLPK_LIBRARY})
+target_include_directories(ompl_formation_smoothing PRIVATE ${GLPK_INCLUDE_DIR})
+formation_use_common_private(ompl_formation_smoothing)

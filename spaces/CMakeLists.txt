@@ -1,7 +1,8 @@
-target_sources(ompl_formation PRIVATE
+# The problem: formation state space, constraints, validity and motion checking, scenario files.
+formation_add_module(spaces
   src/AbsolutePointingConstraint.cpp
-  src/AtomicFile.cpp
   src/CollisionConstraint.cpp
+  src/ConstrainedSetup.cpp
   src/ConstraintModel.cpp
   src/FormationConstraintModel.cpp
   src/FormationMotion.cpp
@@ -11,17 +12,15 @@ target_sources(ompl_formation PRIVATE
   src/FormationSnapshot.cpp
   src/FormationStateSpace.cpp
   src/FormationValidityChecker.cpp
-  src/JsonWriter.cpp
   src/PlaneConstraintModel.cpp
   src/PlaneSetup.cpp
   src/PointingConstraint.cpp
   src/ProblemFile.cpp
   src/RelativePointingConstraint.cpp
-  src/ConstrainedSetup.cpp
   src/Scenario.cpp
-  src/ScenarioError.cpp
-  src/ScenarioLoader.cpp
-  src/YamlReader.cpp)
-
-# Private headers of the module (YamlReader) are shared with the other modules of the library.
-target_include_directories(ompl_formation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  src/ScenarioLoader.cpp)
+formation_link_ompl(ompl_formation_spaces)
+target_link_libraries(ompl_formation_spaces
+  PUBLIC ompl_formation::common Eigen3::Eigen
+  PRIVATE yaml-cpp)
+formation_use_common_private(ompl_formation_spaces)

@@ -3,7 +3,7 @@
 
 #include "ompl_formation/spaces/PlaneScenario.h"
 #include "ompl_formation/spaces/Scenario.h"
-#include "ompl_formation/spaces/ScenarioError.h"
+#include "ompl_formation/common/ScenarioError.h"
 
 #include <string>
 

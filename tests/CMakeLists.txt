@@ -15,6 +15,7 @@ function(formation_add_test name)
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
+add_subdirectory(common)
 add_subdirectory(spaces)
 add_subdirectory(planners)
 add_subdirectory(smoothing)

@@ -5,7 +5,7 @@
 
 #include "ompl_formation/smoothing/SmoothingResult.h"
 #include "ompl_formation/spaces/FormationSetup.h"
-#include "ompl_formation/spaces/JsonWriter.h"
+#include "ompl_formation/common/JsonWriter.h"
 
 #include <optional>
 #include <string>

@@ -1,8 +1,8 @@
 #include "ompl_formation/ocp/OcpResultWriter.h"
 
 #include "ompl_formation/ocp/MinimumTimeBound.h"
-#include "ompl_formation/spaces/AtomicFile.h"
-#include "ompl_formation/spaces/JsonWriter.h"
+#include "ompl_formation/common/AtomicFile.h"
+#include "ompl_formation/common/JsonWriter.h"
 
 #include <algorithm>
 #include <filesystem>

@@ -1,7 +1,7 @@
 #include "ompl_formation/smoothing/TrajectoryWriter.h"
 
-#include "ompl_formation/spaces/AtomicFile.h"
-#include "ompl_formation/spaces/JsonWriter.h"
+#include "ompl_formation/common/AtomicFile.h"
+#include "ompl_formation/common/JsonWriter.h"
 #include "ompl_formation/spaces/PointingConstraint.h"
 
 #include <cmath>

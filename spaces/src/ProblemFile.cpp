@@ -1,7 +1,7 @@
 #include "ompl_formation/spaces/ProblemFile.h"
 
 #include "ompl_formation/spaces/FormationSetup.h"
-#include "ompl_formation/spaces/JsonWriter.h"
+#include "ompl_formation/common/JsonWriter.h"
 #include "ompl_formation/spaces/PlaneSetup.h"
 #include "ompl_formation/spaces/ScenarioLoader.h"
 

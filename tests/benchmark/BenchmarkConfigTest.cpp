@@ -1,6 +1,6 @@
 // Parsing of benchmark configs: what each section accepts and that every error names FILE:LINE.
 #include "benchmark/BenchmarkConfig.h"
-#include "ompl_formation/spaces/ScenarioError.h"
+#include "ompl_formation/common/ScenarioError.h"
 
 #include <catch2/catch.hpp>
 

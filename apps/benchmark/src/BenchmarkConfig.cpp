@@ -1,7 +1,7 @@
 #include "benchmark/BenchmarkConfig.h"
 
 #include "ompl_formation/planners/PlannerRegistry.h"
-#include "ompl_formation/spaces/ScenarioError.h"
+#include "ompl_formation/common/ScenarioError.h"
 
 #include <filesystem>
 #include <fstream>

@@ -1,6 +1,6 @@
 #include "benchmark/SolutionPathSaver.h"
 
-#include "ompl_formation/spaces/AtomicFile.h"
+#include "ompl_formation/common/AtomicFile.h"
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/geometric/PathGeometric.h>

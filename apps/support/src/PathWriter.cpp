@@ -1,7 +1,7 @@
 #include "PathWriter.h"
 
-#include "ompl_formation/spaces/AtomicFile.h"
-#include "ompl_formation/spaces/JsonWriter.h"
+#include "ompl_formation/common/AtomicFile.h"
+#include "ompl_formation/common/JsonWriter.h"
 
 #include "ompl_formation/spaces/PlaneConstraintModel.h"
 

@@ -1,4 +1,4 @@
-#include "ompl_formation/spaces/AtomicFile.h"
+#include "ompl_formation/common/AtomicFile.h"
 
 #include <cstdio>
 #include <stdexcept>

@@ -1,7 +1,7 @@
-#ifndef OMPL_FORMATION_SPACES_SRC_YAML_READER_
-#define OMPL_FORMATION_SPACES_SRC_YAML_READER_
+#ifndef OMPL_FORMATION_COMMON_SRC_YAML_READER_
+#define OMPL_FORMATION_COMMON_SRC_YAML_READER_
 
-#include "ompl_formation/spaces/ScenarioError.h"
+#include "ompl_formation/common/ScenarioError.h"
 
 #include <yaml-cpp/yaml.h>
 

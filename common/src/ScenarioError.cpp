@@ -1,4 +1,4 @@
-#include "ompl_formation/spaces/ScenarioError.h"
+#include "ompl_formation/common/ScenarioError.h"
 
 namespace ompl_formation
 {

@@ -1,5 +1,5 @@
 // The result files' JSON, checked against text written by hand.
-#include "ompl_formation/spaces/JsonWriter.h"
+#include "ompl_formation/common/JsonWriter.h"
 
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-#include "ompl_formation/spaces/JsonWriter.h"
+#include "ompl_formation/common/JsonWriter.h"
 
 #include <cassert>
 #include <cmath>

@@ -1,0 +1,1 @@
+formation_add_test(test_json_writer JsonWriterTest.cpp)
