@@ -1,11 +1,11 @@
 // formation-plan: plans a reconfiguration maneuver of a scenario file with an OMPL geometric planner,
 // re-verifies the path with the certified motion validator and writes it with a summary.
 // Exit codes: 0 solved and verified, 1 not solved within the limit, 2 bad input.
+#include "ompl_formation/common/AtomicFile.h"
+#include "ompl_formation/common/JsonWriter.h"
 #include "ompl_formation/planners/CountingStateSampler.h"
 #include "ompl_formation/planners/PlannerRegistry.h"
-#include "ompl_formation/common/AtomicFile.h"
 #include "ompl_formation/spaces/FormationSetup.h"
-#include "ompl_formation/common/JsonWriter.h"
 #include "ompl_formation/spaces/ProblemFile.h"
 #include "support/CommandLine.h"
 #include "support/PathWriter.h"
@@ -157,10 +157,7 @@ int main(int argc, char **argv)
     try
     {
         if (formation != nullptr)
-        {
             smoothing.emplace(o.smoother, o.cost, o.decomposition);
-            smoothing->checkScenario(formation->getScenario());
-        }
     }
     catch (const std::exception &e)
     {

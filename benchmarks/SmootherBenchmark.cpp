@@ -7,7 +7,7 @@
 // quadratic cost. Method "multistart": the best of 5 Ipopt runs from perturbed warm starts (seed --seed), the
 // reference of the 2% goal. --cold: IpoptSmoother::setWarmStarts(false);
 // --unretained-heap: IpoptSmoother::setRetainHeap(false); --dynamics zoh|euler: the dynamics model instead of
-// the file's (the SLP smoother runs on euler only). Usage: smoother-benchmark
+// the file's. Usage: smoother-benchmark
 // [--plan-time S] [--seed N] [--cost l1|quadratic|both]
 //                           [--hessian exact|lbfgs|both] [--methods
 //                           ipopt,joint,sweep,slp,simplifier,multistart]
@@ -397,7 +397,9 @@ int main(int argc, char **argv)
                         {
                             IpoptSmoother smoother(setup);
                             smoother.setCostType(cost);
-                            smoother.setExactHessian(exact);
+                            smoother.setHessianApproximation(
+                                exact ? IpoptSmoother::HessianApproximation::CentralDifferences
+                                      : IpoptSmoother::HessianApproximation::LimitedMemory);
                             if (o.trustRegion > 0.0)
                                 smoother.setTrustRegion(o.trustRegion);
                             if (o.attitudeTrustRegion > 0.0)

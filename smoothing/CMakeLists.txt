@@ -6,11 +6,14 @@ formation_add_module(smoothing
   src/ZohDynamics.cpp
   src/HeldInputDynamics.cpp
   src/IpoptSmoother.cpp
+  src/ProgramLp.cpp
   src/SlpSmoother.cpp
   src/Smoother.cpp
-  src/SmootherNlp.cpp
+  src/SmoothingProgram.cpp
+  src/IpoptSmoothingNlp.cpp
   src/StepInputs.cpp
   src/SmoothingCost.cpp
+  src/SmoothingOutcome.cpp
   src/TimeParameterization.cpp
   src/Trajectory.cpp
   src/TrajectoryVerifier.cpp

@@ -20,12 +20,13 @@ namespace ompl_formation
         exactly, without smoothing: every input component u is split as u = p - n, p, n >= 0, and the
         cost is dt sum (p + n) (the seed's LP form, Eqs. 2.32-2.34, bounds slack a >= |u|; the split
         needs one equality row per component instead of two inequality rows, a smaller KKT system).
-       Derivatives: exact first derivatives (the constraints' Quaternion gradients), limited-memory second
-       derivatives by central differences of those (setExactHessian(), default) or Ipopt's limited-memory
-       quasi-Newton approximation. The NLP is solved for all spacecraft at once (Decomposition::Joint) or, as
-       the seed did, one spacecraft at a time with the others held fixed, swept until a sweep stops improving
-       the cost (Decomposition::PerSpacecraft); either can keep only the rows that can become active
-       (trust-region screening, lazily added rows). See docs/smoothing.md. */
+       Derivatives: exact first derivatives (the constraints' Quaternion gradients); second derivatives
+       by central differences of those (HessianApproximation::CentralDifferences, default) or Ipopt's
+       limited-memory quasi-Newton approximation (setHessianApproximation()). The NLP is solved for all
+       spacecraft at once (Decomposition::Joint) or, as the seed did, one spacecraft at a time with the others
+       held fixed, swept until a sweep stops improving the cost (Decomposition::PerSpacecraft); either can
+       keep only the rows that can become active (trust-region screening, lazily added rows). See
+       docs/smoothing.md. */
     class IpoptSmoother : public Smoother
     {
       public:
@@ -163,13 +164,20 @@ namespace ompl_formation
         /** \brief See setPrintLevel(). */
         int getPrintLevel() const { return printLevel_; }
 
-        /** \brief Whether Ipopt gets the Hessian of the Lagrangian (differenced analytic gradients,
-            true) or builds a limited-memory quasi-Newton approximation (false); default true. The
-            quasi-Newton variant converges far more slowly on these ill-conditioned problems
-            (docs/smoothing.md, measurements). */
-        void setExactHessian(bool exact) { exactHessian_ = exact; }
-        /** \brief See setExactHessian(). */
-        bool getExactHessian() const { return exactHessian_; }
+        /** \brief Where the Hessian of the Lagrangian comes from. */
+        enum class HessianApproximation
+        {
+            /** Central differences (step 1e-5) of the exact first derivatives, exact where the terms are
+                quadratic; error O(1e-10) relative. */
+            CentralDifferences,
+            /** Ipopt's limited-memory quasi-Newton approximation (L-BFGS). */
+            LimitedMemory
+        };
+        /** \brief The Hessian Ipopt gets; default CentralDifferences. L-BFGS converges far more slowly
+            on these ill-conditioned problems (docs/smoothing.md, measurements). */
+        void setHessianApproximation(HessianApproximation hessian) { hessian_ = hessian; }
+        /** \brief See setHessianApproximation(). */
+        HessianApproximation getHessianApproximation() const { return hessian_; }
 
         /** \brief Ipopt limited_memory_max_history (quasi-Newton only); default 20. */
         void setHessianHistory(int history);
@@ -256,7 +264,7 @@ namespace ompl_formation
         double timeLimit_{120.0};
         int printLevel_{0};
         int history_{20};
-        bool exactHessian_{true};
+        HessianApproximation hessian_{HessianApproximation::CentralDifferences};
         int mumpsPivotOrder_{-1};
         int mumpsMemPercent_{20};
         bool retainHeap_{false};

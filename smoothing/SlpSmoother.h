@@ -6,31 +6,35 @@
 namespace ompl_formation
 {
     /** \brief The seed's own smoother (section 2.2.2, Smoother and Smoother-Step): sequential linear
-        programming, solved with GLPK as in the seed.
+        programming, solved with GLPK as in the seed, on either dynamics model.
 
-        One Smoother-Step linearizes around the current trajectory and solves, per spacecraft with the
-        others held fixed (the seed's decomposition, default) or for all spacecraft jointly, the LP
-        min dt sum_k a(k) + b(k) over perturbations dr(k), dq(k) of the free points k = 2..K-1 subject to
-        - the linearized dynamics (Eq. 2.28): the inputs T(k), M(k) are the functions of r and q of
-          Eqs. 2.22-2.25 (as in IpoptSmoother), linearized; T is exactly linear in r;
-        - the linearized path constraints with the safety margin (Eq. 2.29): g + grad g . dx >= 0
-          (>= "not worse" where the margin is already negative);
-        - the L1 bounds a >= |T + dT|, b >= |M + dM| per component (Eqs. 2.30-2.34);
-        - q . dq = 0 (first order |q| = 1), the workspace, and the trust region |dx|_inf <= epsilon
-          (getTrustRegion() for dr, getAttitudeTrustRegion() for dq).
-        Then the repair of Smoother-Step lines 4-6: x <- x + dx, normalize q, rebuild velocities,
-        rates, forces and torques (Eqs. 2.22-2.25, Trajectory::rebuild()). With CostType::Quadratic
-        the LP minimizes the linearized cost instead (no a, b).
+        One Smoother-Step linearizes, about the current trajectory, the same smoothing program that
+        IpoptSmoother solves (its variable layout per model, dynamics rows, path rows and cost; private
+        SmoothingProgram, GLPK adapter ProgramLp), per spacecraft with the others held fixed (the seed's
+        decomposition, default) or for all spacecraft jointly, and solves the LP min grad f . dx
+        - under EulerDynamics over perturbations of r(k), q(k) at the free points k = 2..K-1: the inputs
+          are the functions of r and q of Eqs. 2.22-2.25, linearized (Eq. 2.28), and |q|^2 = 1 to first
+          order;
+        - under ZohDynamics (Eq. 2.18) over r, q, r-dot, w (and M) at k = 1..K-1: the multiple-shooting
+          defects of the held-input step, linearized;
+        subject to the linearized path constraints with the safety margin (Eq. 2.29): g + grad g . dx >= 0
+        (>= "not worse" where the margin is already negative); the L1 bounds as u = p - n with p, n >= 0
+        (Eqs. 2.30-2.34; the LP's objective is then the cost after the step; with CostType::Quadratic it
+        is the linearized cost); the workspace; and the trust region |dr|_inf <= epsilon,
+        |dq|_inf <= epsilon_q (getTrustRegion(), getAttitudeTrustRegion()). Then the repair of
+        Smoother-Step lines 4-6: x <- x + dx, and (Euler) q normalized and velocities, rates, forces
+        and torques rebuilt (Eqs. 2.22-2.25), or (zoh) the inputs propagated and the last two steps
+        re-chosen to end at rest at the goal, so the trajectory is exactly the motion of its inputs.
 
         A step is kept only if it lowers the cost, keeps every safe margin at the points (no worse where
-        negative) and every true margin between the points (10 sub-samples per step, screened with the
-        constraints' stepBound()). With the adaptive trust region (default; the seed used a fixed
-        epsilon) a rejected step halves epsilon and a good full-length one doubles it (up to 16 times
-        the initial value). Smoother repeats Smoother-Step until a sweep improves the cost by less than
-        getTolerance() (relative) without a rejected step, every epsilon is below
-        getMinTrustRegion() times its initial value, or the iteration or time limit is reached.
-        Constraint rows whose safe margin cannot reach 0 within the trust region (margin > stepBound)
-        are left out of the LP (setScreening()). */
+        negative) and every true margin between the points (getVerifier().getSubSamples() sub-samples
+        per step, screened with the constraints' stepBound(); the returned trajectory is certified by
+        Smoother). With the adaptive trust region (default; the seed used a fixed epsilon) a rejected
+        step halves epsilon and a good full-length one doubles it (up to 16 times the initial value).
+        Smoother repeats Smoother-Step until a sweep improves the cost by less than getTolerance()
+        (relative) without a rejected step, every epsilon is below getMinTrustRegion() times its initial
+        value, or the iteration or time limit is reached. Constraint rows whose safe margin cannot reach
+        0 within the trust region (margin > stepBound) are left out of the LP (setScreening()). */
     class SlpSmoother : public Smoother
     {
       public:
@@ -41,7 +45,7 @@ namespace ompl_formation
         /** \brief GLPK's algorithm. */
         enum class LpMethod
         {
-            Simplex,       ///< glp_simplex (primal, with presolve off)
+            Simplex,       ///< glp_simplex, dual simplex falling back to the primal (GLP_DUALP), presolve off
             InteriorPoint  ///< glp_interior, the seed's choice (section 2.3)
         };
 

@@ -42,8 +42,8 @@ namespace ompl_formation
         virtual void setDecomposition(Decomposition) {}
         /** \brief The decomposition used for \a numSpacecraft spacecraft of trajectories of the model
             \a dynamics (Automatic resolved); Joint for a smoother that does not split. */
-        virtual Decomposition decompositionFor(unsigned int /*numSpacecraft*/,
-                                               Scenario::Dynamics /*dynamics*/ = Scenario::Dynamics::Zoh) const
+        virtual Decomposition decompositionFor(
+            unsigned int /*numSpacecraft*/, Scenario::Dynamics /*dynamics*/ = Scenario::Dynamics::Zoh) const
         {
             return Decomposition::Joint;
         }
@@ -86,9 +86,12 @@ namespace ompl_formation
             std::string status;
             /** \brief Iterations used. */
             int iterations{0};
-            /** \brief False if the optimizer stopped before its convergence test (iteration or time
-                limit, failure); an accepted unconverged result is reported in SmoothingResult::fallback. */
-            bool converged{true};
+            /** \brief How the optimizer ended; an accepted result that is not Converged is reported in
+                SmoothingResult::fallback. */
+            SmoothingOutcome outcome{SmoothingOutcome::Converged};
+
+            /** \brief Whether the optimizer's convergence test passed. */
+            bool converged() const { return outcome == SmoothingOutcome::Converged; }
         };
 
         /** \brief Runs the optimizer from \a initial (K >= 2, right spacecraft count). */

@@ -2,6 +2,7 @@
 #define OMPL_FORMATION_SMOOTHING_SMOOTHING_RESULT_
 
 #include "ompl_formation/smoothing/SmoothingCost.h"
+#include "ompl_formation/smoothing/SmoothingOutcome.h"
 #include "ompl_formation/smoothing/Trajectory.h"
 #include "ompl_formation/smoothing/TrajectoryVerifier.h"
 
@@ -15,7 +16,9 @@ namespace ompl_formation
         /** \brief The trajectory to fly: the optimizer's, or the initial one when the optimizer's was
             rejected (see fallback). Always consistent with Eqs. 2.22-2.25 (Trajectory::rebuild()). */
         Trajectory trajectory;
-        /** \brief The optimizer's own status, e.g. "ipopt: Solve_Succeeded". */
+        /** \brief How the optimizer ended (test this, not status). */
+        SmoothingOutcome outcome{SmoothingOutcome::NotRun};
+        /** \brief The optimizer's own words, for people, e.g. "ipopt: Solve_Succeeded". */
         std::string status;
         /** \brief Cost minimized. */
         CostType cost{CostType::L1};

@@ -3,9 +3,9 @@
 
 #include "ProgressLog.h"
 
+#include "ompl_formation/common/JsonWriter.h"
 #include "ompl_formation/smoothing/SmoothingResult.h"
 #include "ompl_formation/spaces/FormationSetup.h"
-#include "ompl_formation/common/JsonWriter.h"
 
 #include <optional>
 #include <string>
@@ -22,12 +22,6 @@ namespace ompl_formation::apps
             smoother's default: joint for Ipopt, per spacecraft for SLP).
             \throws std::invalid_argument on other names. */
         SmoothingStage(std::string smoother, const std::string &cost, std::string decomposition = "");
-
-        /** \brief Checks that the smoother can run on \a scenario's dynamics model (the SLP smoother's LPs
-            linearize the Euler map only): the program calls it before planning, run() does not repeat it
-            (SlpSmoother refuses a zoh trajectory itself). \throws std::invalid_argument naming the file if
-            not. */
-        void checkScenario(const Scenario &scenario) const;
 
         /** \brief Runs on \a path of \a setup, printing progress to \a log, writing trajectory.csv and
             trajectory.json into \a dir. With the smoother "none" the trajectory is

@@ -1,5 +1,7 @@
 #include "IpoptNlp.h"
 
+#include "IpoptSession.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -13,37 +15,6 @@ namespace ompl_formation
             double ipoptBound(double b)
             {
                 return std::isinf(b) ? std::copysign(2e19, b) : b;
-            }
-
-            std::string statusName(Ipopt::SolverReturn s)
-            {
-                switch (s)
-                {
-                    case Ipopt::SUCCESS:
-                        return "Solve_Succeeded";
-                    case Ipopt::MAXITER_EXCEEDED:
-                        return "Maximum_Iterations_Exceeded";
-                    case Ipopt::CPUTIME_EXCEEDED:
-                        return "Maximum_CpuTime_Exceeded";
-                    case Ipopt::STOP_AT_TINY_STEP:
-                        return "Search_Direction_Becomes_Too_Small";
-                    case Ipopt::STOP_AT_ACCEPTABLE_POINT:
-                        return "Solved_To_Acceptable_Level";
-                    case Ipopt::LOCAL_INFEASIBILITY:
-                        return "Infeasible_Problem_Detected";
-                    case Ipopt::USER_REQUESTED_STOP:
-                        return "User_Requested_Stop";
-                    case Ipopt::DIVERGING_ITERATES:
-                        return "Diverging_Iterates";
-                    case Ipopt::RESTORATION_FAILURE:
-                        return "Restoration_Failed";
-                    case Ipopt::ERROR_IN_STEP_COMPUTATION:
-                        return "Error_In_Step_Computation";
-                    case Ipopt::INVALID_NUMBER_DETECTED:
-                        return "Invalid_Number_Detected";
-                    default:
-                        return "Internal_Error";
-                }
             }
         }  // namespace
 
@@ -156,7 +127,7 @@ namespace ompl_formation
             solution_.zUpper = Eigen::Map<const Eigen::VectorXd>(z_U, n);
             solution_.lambda = Eigen::Map<const Eigen::VectorXd>(lambda, m);
             converged_ = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
-            status_ = statusName(status);
+            status_ = IpoptSession::statusName(status);
         }
     }  // namespace ocp
 }  // namespace ompl_formation

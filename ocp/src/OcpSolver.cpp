@@ -1,6 +1,7 @@
 #include "ompl_formation/ocp/OcpSolver.h"
 
 #include "IpoptNlp.h"
+#include "IpoptSession.h"
 #include "ompl_formation/ocp/GuessPerturbation.h"
 #include "ompl_formation/ocp/HermiteSimpsonTranscription.h"
 
@@ -87,20 +88,6 @@ namespace ompl_formation
                             }
                         }
                 }
-            }
-
-            // Sets an Ipopt option given as text: integer, number or string, whichever reads.
-            bool setOption(Ipopt::OptionsList &options, const std::string &name, const std::string &value)
-            {
-                char *end = nullptr;
-                const long integer = std::strtol(value.c_str(), &end, 10);
-                if (!value.empty() && *end == '\0')
-                    return options.SetIntegerValue(name, static_cast<Ipopt::Index>(integer)) ||
-                           options.SetNumericValue(name, static_cast<double>(integer));
-                const double number = std::strtod(value.c_str(), &end);
-                if (!value.empty() && *end == '\0')
-                    return options.SetNumericValue(name, number);
-                return options.SetStringValue(name, value);
             }
 
             std::string describe(const OcpSolver::Round &r, std::size_t round)
@@ -232,46 +219,41 @@ namespace ompl_formation
                 const bool warmStart = startPoint.lambda.size() == t.constraintCount();
                 const Eigen::VectorXd &x0 = startPoint.x;
 
-                Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-                app->RethrowNonIpoptException(true);
-                std::istringstream noOptionFile;  // never read ./ipopt.opt: results must not depend on cwd
-                app->Initialize(noOptionFile);
-                app->Options()->SetNumericValue("tol", options_.tolerance);
-                app->Options()->SetNumericValue("constr_viol_tol", options_.tolerance);
-                app->Options()->SetIntegerValue("max_iter", options_.maxIterations);
-                app->Options()->SetIntegerValue("print_level", options_.printLevel);
-                app->Options()->SetStringValue("sb", "yes");
-                app->Options()->SetStringValue("linear_solver", "mumps");
-                app->Options()->SetStringValue("mu_strategy", options_.muStrategy);
-                app->Options()->SetStringValue("hessian_approximation",
-                                               options_.limitedMemoryHessian ? "limited-memory" : "exact");
-                app->Options()->SetStringValue("derivative_test", options_.derivativeTest);
+                IpoptSession ipopt("formation-ocp");
+                ipopt.set("tol", options_.tolerance);
+                ipopt.set("constr_viol_tol", options_.tolerance);
+                ipopt.set("max_iter", options_.maxIterations);
+                ipopt.set("print_level", options_.printLevel);
+                ipopt.set("linear_solver", std::string("mumps"));
+                ipopt.set("mu_strategy", options_.muStrategy);
+                ipopt.set("hessian_approximation",
+                          std::string(options_.limitedMemoryHessian ? "limited-memory" : "exact"));
+                ipopt.set("derivative_test", options_.derivativeTest);
                 if (options_.printLevel >= 5)
-                    app->Options()->SetStringValue("print_timing_statistics", "yes");
+                    ipopt.set("print_timing_statistics", std::string("yes"));
                 if (warmStart)
                 {
                     // Same NLP with a few bounds moved: restart from the previous primal-dual point.
-                    app->Options()->SetStringValue("warm_start_init_point", "yes");
-                    app->Options()->SetNumericValue("mu_init", 1e-6);
+                    ipopt.set("warm_start_init_point", std::string("yes"));
+                    ipopt.set("mu_init", 1e-6);
                     for (const char *option :
                          {"warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",
                           "warm_start_slack_bound_frac", "warm_start_mult_bound_push"})
-                        app->Options()->SetNumericValue(option, 1e-6);
+                        ipopt.set(option, 1e-6);
                 }
                 else if (round > 0)
                 {
                     // The start is the previous solution interpolated: keep it close to the barrier's centre.
-                    app->Options()->SetNumericValue("mu_init", 1e-6);
-                    app->Options()->SetNumericValue("bound_push", 1e-8);
-                    app->Options()->SetNumericValue("bound_frac", 1e-8);
+                    ipopt.set("mu_init", 1e-6);
+                    ipopt.set("bound_push", 1e-8);
+                    ipopt.set("bound_frac", 1e-8);
                 }
-
                 for (const auto &[name, value] : options_.ipoptOptions)
-                    if (!setOption(*app->Options(), name, value))
-                        throw std::invalid_argument("Ipopt rejects option " + name + " = " + value);
+                    ipopt.setFromText(name, value);
+                ipopt.initialize();
 
                 Ipopt::SmartPtr<IpoptNlp> nlp = new IpoptNlp(t, startPoint);
-                app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+                ipopt.app().OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
 
                 Round r;
                 for (const auto &mesh : meshes)
@@ -279,8 +261,8 @@ namespace ompl_formation
                 r.variables = t.variableCount();
                 r.constraints = t.constraintCount();
                 r.status = nlp->status();
-                if (IsValid(app->Statistics()))
-                    r.iterations = app->Statistics()->IterationCount();
+                if (IsValid(ipopt.app().Statistics()))
+                    r.iterations = ipopt.app().Statistics()->IterationCount();
                 const Eigen::VectorXd x = nlp->solution().x.size() == x0.size() ? nlp->solution().x : x0;
                 r.cost = t.problemCost(x);
                 r.nodeViolation = nlpViolation(t, x);

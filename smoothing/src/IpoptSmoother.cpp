@@ -1,8 +1,8 @@
 #include "ompl_formation/smoothing/IpoptSmoother.h"
 
-#include "SmootherNlp.h"
+#include "IpoptSession.h"
+#include "IpoptSmoothingNlp.h"
 
-#include <IpIpoptApplication.hpp>
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
@@ -22,42 +22,20 @@ namespace ompl_formation
 {
     namespace
     {
-        std::string statusName(Ipopt::ApplicationReturnStatus status)
+        /** The outcome of Ipopt's \a status. */
+        SmoothingOutcome outcomeOf(Ipopt::ApplicationReturnStatus status)
         {
             switch (status)
             {
                 case Ipopt::Solve_Succeeded:
-                    return "Solve_Succeeded";
                 case Ipopt::Solved_To_Acceptable_Level:
-                    return "Solved_To_Acceptable_Level";
-                case Ipopt::Infeasible_Problem_Detected:
-                    return "Infeasible_Problem_Detected";
-                case Ipopt::Search_Direction_Becomes_Too_Small:
-                    return "Search_Direction_Becomes_Too_Small";
-                case Ipopt::Diverging_Iterates:
-                    return "Diverging_Iterates";
-                case Ipopt::User_Requested_Stop:
-                    return "User_Requested_Stop";
-                case Ipopt::Feasible_Point_Found:
-                    return "Feasible_Point_Found";
+                    return SmoothingOutcome::Converged;
                 case Ipopt::Maximum_Iterations_Exceeded:
-                    return "Maximum_Iterations_Exceeded";
-                case Ipopt::Restoration_Failed:
-                    return "Restoration_Failed";
-                case Ipopt::Error_In_Step_Computation:
-                    return "Error_In_Step_Computation";
+                    return SmoothingOutcome::IterationLimit;
                 case Ipopt::Maximum_CpuTime_Exceeded:
-                    return "Maximum_CpuTime_Exceeded";
-                case Ipopt::Not_Enough_Degrees_Of_Freedom:
-                    return "Not_Enough_Degrees_Of_Freedom";
-                case Ipopt::Invalid_Problem_Definition:
-                    return "Invalid_Problem_Definition";
-                case Ipopt::Invalid_Option:
-                    return "Invalid_Option";
-                case Ipopt::Invalid_Number_Detected:
-                    return "Invalid_Number_Detected";
+                    return SmoothingOutcome::TimeLimit;
                 default:
-                    return "Ipopt_Error_" + std::to_string(static_cast<int>(status));
+                    return SmoothingOutcome::Failed;
             }
         }
 
@@ -204,7 +182,7 @@ namespace ompl_formation
     /** The Ipopt application of one optimize() call, its clock, and how the NLPs it solves are built. */
     struct IpoptSmoother::Session
     {
-        Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+        IpoptSession ipopt;
         std::chrono::steady_clock::time_point begin{std::chrono::steady_clock::now()};
         double timeLimit;
         const std::vector<FormationConstraintPtr> &constraints;
@@ -226,16 +204,16 @@ namespace ompl_formation
             the same spacecraft) and warm starts are on, and end in \a duals if that is given (may be
             \a warm). If Ipopt fails, once more from \a retryFrom (default \a from) with Ipopt's own
             multiplier estimates, if that is another start or the first run was warm. */
-        Candidate solve(const Trajectory &from, SmootherNlp::Scope scope, const SmootherProgress &progress,
-                        const SmootherNlp::Duals *warm = nullptr, SmootherNlp::Duals *duals = nullptr,
-                        const Trajectory *retryFrom = nullptr)
+        Candidate solve(const Trajectory &from, SmoothingProgram::Scope scope,
+                        const SmootherProgress &progress, const SmoothingProgram::Duals *warm = nullptr,
+                        SmoothingProgram::Duals *duals = nullptr, const Trajectory *retryFrom = nullptr)
         {
             if (!warmStarts || (warm != nullptr && warm->empty()))
                 warm = nullptr;
             if (warm == nullptr && retryFrom == nullptr)
                 return attempt(from, std::move(scope), progress, nullptr, duals);
             Candidate first = attempt(from, scope, progress, warm, duals);
-            if (first.converged || expired())
+            if (first.converged() || expired())
                 return first;
             Candidate second = attempt(retryFrom != nullptr ? *retryFrom : from, std::move(scope),
                                        offset(progress, first.iterations), nullptr, duals);
@@ -244,21 +222,20 @@ namespace ompl_formation
         }
 
         /** One Ipopt run of solve(). */
-        Candidate attempt(const Trajectory &from, SmootherNlp::Scope scope, SmootherProgress progress,
-                          const SmootherNlp::Duals *warm, SmootherNlp::Duals *duals)
+        Candidate attempt(const Trajectory &from, SmoothingProgram::Scope scope, SmootherProgress progress,
+                          const SmoothingProgram::Duals *warm, SmoothingProgram::Duals *duals)
         {
-            Ipopt::OptionsList &options = *app->Options();
-            options.SetNumericValue("max_cpu_time", std::max(1e-3, timeLimit - elapsed()));
-            Ipopt::SmartPtr<SmootherNlp> nlp =
-                new SmootherNlp(from, constraints, lower, upper, cost, std::move(progress), std::move(scope));
+            ipopt.set("max_cpu_time", std::max(1e-3, timeLimit - elapsed()));
+            SmoothingProgram program(from, constraints, lower, upper, cost, std::move(scope));
+            Ipopt::SmartPtr<IpoptSmoothingNlp> nlp = new IpoptSmoothingNlp(program, std::move(progress));
             const bool warmed = warm != nullptr && nlp->setWarmStart(*warm);
-            options.SetStringValue("warm_start_init_point", warmed ? "yes" : "no");
-            const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
+            ipopt.set("warm_start_init_point", std::string(warmed ? "yes" : "no"));
+            const Ipopt::ApplicationReturnStatus status = ipopt.app().OptimizeTNLP(nlp);
             if (duals != nullptr)
                 *duals = nlp->duals();
             boxActive = nlp->boxActive();
-            return Candidate{nlp->solution(), "ipopt: " + statusName(status), nlp->iterations(),
-                             status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level};
+            return Candidate{nlp->solution(), "ipopt: " + IpoptSession::statusName(status), nlp->iterations(),
+                             outcomeOf(status)};
         }
     };
 
@@ -266,15 +243,15 @@ namespace ompl_formation
         multipliers of the last solution. */
     struct IpoptSmoother::LazyState
     {
-        std::vector<SmootherNlp::PathRow> kept;
-        SmootherNlp::Duals duals;
+        std::vector<SmoothingProgram::PathRow> kept;
+        SmoothingProgram::Duals duals;
     };
 
     Smoother::Candidate IpoptSmoother::optimize(const Trajectory &initial)
     {
         if (retainHeap_)
             retainFreedHeap();
-        Session session{IpoptApplicationFactory(),
+        Session session{IpoptSession("IpoptSmoother"),
                         std::chrono::steady_clock::now(),
                         timeLimit_,
                         constraints(),
@@ -282,32 +259,26 @@ namespace ompl_formation
                         upperBound(),
                         getCostType(),
                         warmStarts_};
-        Ipopt::OptionsList &options = *session.app->Options();
-        options.SetStringValue("sb", "yes");  // no banner
-        options.SetIntegerValue("print_level", printLevel_);
-        options.SetStringValue("hessian_approximation", exactHessian_ ? "exact" : "limited-memory");
-        options.SetIntegerValue("limited_memory_max_history", history_);
-        options.SetIntegerValue("max_iter", maxIterations_);
-        options.SetNumericValue("tol", tolerance_);
-        options.SetIntegerValue("acceptable_iter", acceptableIterations_);
-        options.SetStringValue("mu_strategy", "adaptive");
+        IpoptSession &ipopt = session.ipopt;
+        ipopt.set("print_level", printLevel_);
+        ipopt.set(
+            "hessian_approximation",
+            std::string(hessian_ == HessianApproximation::CentralDifferences ? "exact" : "limited-memory"));
+        ipopt.set("limited_memory_max_history", history_);
+        ipopt.set("max_iter", maxIterations_);
+        ipopt.set("tol", tolerance_);
+        ipopt.set("acceptable_iter", acceptableIterations_);
+        ipopt.set("mu_strategy", std::string("adaptive"));
         const bool zoh = initial.model().type() == Scenario::Dynamics::Zoh;
-        options.SetIntegerValue("mumps_pivot_order", mumpsPivotOrder_ >= 0 ? mumpsPivotOrder_ : zoh ? 5 : 0);
-        options.SetIntegerValue("mumps_mem_percent", mumpsMemPercent_);
-        const auto require = [](bool accepted, const std::string &name)
-        {
-            if (!accepted)
-                throw std::runtime_error("Ipopt rejected the option " + name);
-        };
+        ipopt.set("mumps_pivot_order", mumpsPivotOrder_ >= 0 ? mumpsPivotOrder_ : zoh ? 5 : 0);
+        ipopt.set("mumps_mem_percent", mumpsMemPercent_);
         for (const auto &[name, value] : stringOptions_)
-            require(options.SetStringValue(name, value), name + " = " + value);
+            ipopt.set(name, value);
         for (const auto &[name, value] : integerOptions_)
-            require(options.SetIntegerValue(name, value), name + " = " + std::to_string(value));
+            ipopt.set(name, value);
         for (const auto &[name, value] : numericOptions_)
-            require(options.SetNumericValue(name, value), name + " = " + std::to_string(value));
-        std::istringstream noOptionFile;  // never read ./ipopt.opt: results must not depend on the cwd
-        if (session.app->Initialize(noOptionFile) != Ipopt::Solve_Succeeded)
-            throw std::runtime_error("IpoptSmoother: Ipopt failed to initialize");
+            ipopt.set(name, value);
+        ipopt.initialize();
 
         const unsigned int numSpacecraft = initial.numSpacecraft();
         std::vector<unsigned int> everyone(numSpacecraft);
@@ -326,7 +297,8 @@ namespace ompl_formation
         if (decompositionFor(numSpacecraft, initial.model().type()) == Decomposition::PerSpacecraft)
             return sweeps(session, initial, region);
         if (!std::isfinite(region))
-            return session.solve(initial, SmootherNlp::Scope::unscreened(everyone, initial, constraints()),
+            return session.solve(initial,
+                                 SmoothingProgram::Scope::unscreened(everyone, initial, constraints()),
                                  getProgressCallback());
         if (boxed)
             return boxedRounds(session, initial, everyone);
@@ -339,7 +311,7 @@ namespace ompl_formation
         const std::function<Candidate(const Candidate &current, int round)> &solveRound,
         const std::function<bool(const Trajectory &solution)> &final)
     {
-        Candidate current{from, "", 0, false};
+        Candidate current{from, "", 0, SmoothingOutcome::IterationLimit};
         int count = 0;
         while (count < maxRounds_ && !session.expired())
         {
@@ -347,8 +319,9 @@ namespace ompl_formation
             Candidate round = solveRound(current, count);
             current.iterations += round.iterations;
             current.status = round.status;
-            if (!round.converged)
+            if (!round.converged())
             {
+                current.outcome = round.outcome;
                 // Keep an unconverged round only if it is the first (smooth() checks it).
                 if (count == 1)
                     current.trajectory = std::move(round.trajectory);
@@ -357,10 +330,12 @@ namespace ompl_formation
             current.trajectory = std::move(round.trajectory);
             if (final(current.trajectory))
             {
-                current.converged = true;
+                current.outcome = SmoothingOutcome::Converged;
                 break;
             }
         }
+        if (current.outcome == SmoothingOutcome::IterationLimit && session.expired())
+            current.outcome = SmoothingOutcome::TimeLimit;
         current.status += " (" + std::to_string(count) + (count == 1 ? " round" : " rounds") + ")";
         return current;
     }
@@ -374,10 +349,11 @@ namespace ompl_formation
             session, initial,
             [&](const Candidate &current, int)
             {
-                return session.solve(current.trajectory,
-                                     SmootherNlp::Scope::screened(current.trajectory, constraints(), free,
-                                                                  trustRegion_, attitudeTrustRegion_, 0.0),
-                                     offset(getProgressCallback(), current.iterations));
+                return session.solve(
+                    current.trajectory,
+                    SmoothingProgram::Scope::screened(current.trajectory, constraints(), free, trustRegion_,
+                                                      attitudeTrustRegion_, 0.0),
+                    offset(getProgressCallback(), current.iterations));
             },
             [&](const Trajectory &) { return !session.boxActive; });
     }
@@ -389,16 +365,16 @@ namespace ompl_formation
         // Each round: the rows screened with the trust region around the last solution plus every row
         // an earlier round kept, no box; done when no row left out is violated at the points, which
         // makes the solution a KKT point of the NLP with every row.
-        std::vector<SmootherNlp::PathRow> &kept = state.kept;
-        const SmootherNlp::Scope all = SmootherNlp::Scope::unscreened(free, from, constraints());
+        std::vector<SmoothingProgram::PathRow> &kept = state.kept;
+        const SmoothingProgram::Scope all = SmoothingProgram::Scope::unscreened(free, from, constraints());
         return rounds(
             session, from,
             [&](const Candidate &current, int round)
             {
-                SmootherNlp::Scope scope = SmootherNlp::Scope::screened(
+                SmoothingProgram::Scope scope = SmoothingProgram::Scope::screened(
                     current.trajectory, constraints(), free, region, attitudeTrustRegion_, 0.0);
                 scope.positionBox = scope.quaternionBox = std::numeric_limits<double>::infinity();
-                std::vector<SmootherNlp::PathRow> merged;
+                std::vector<SmoothingProgram::PathRow> merged;
                 std::set_union(kept.begin(), kept.end(), scope.rows.begin(), scope.rows.end(),
                                std::back_inserter(merged));
                 kept = merged;
@@ -415,7 +391,7 @@ namespace ompl_formation
                 // all.rows are ordered by step: one snapshot per step.
                 FormationSnapshot snapshot;
                 unsigned int step = 0;
-                for (const SmootherNlp::PathRow &row : all.rows)
+                for (const SmoothingProgram::PathRow &row : all.rows)
                 {
                     if (std::binary_search(kept.begin(), kept.end(), row))
                         continue;
@@ -437,7 +413,7 @@ namespace ompl_formation
         for (unsigned int i = 0; i < numSpacecraft; ++i)
         {
             std::vector<FormationConstraintPtr> involving;
-            for (const unsigned int c : SmootherNlp::involving({i}, constraints()))
+            for (const unsigned int c : SmoothingProgram::involving({i}, constraints()))
                 involving.push_back(constraints()[c]);
             local.emplace_back(std::move(involving), initial.snapshot(0), initial.snapshot(numSteps),
                                lowerBound(), upperBound());
@@ -445,11 +421,11 @@ namespace ompl_formation
         }
         // Per spacecraft, what its next sweep starts from: the rows it needed and its multipliers.
         std::vector<LazyState> states(numSpacecraft);
-        Candidate current{initial, "", 0, false};
+        Candidate current{initial, "", 0, SmoothingOutcome::IterationLimit};
         double cost = SmoothingCost::evaluate(initial, getCostType());
         int sweepCount = 0, solved = 0;
         bool timedOut = false;
-        while (sweepCount < maxSweeps_ && !current.converged && !timedOut)
+        while (sweepCount < maxSweeps_ && !current.converged() && !timedOut)
         {
             const double before = cost;
             ++sweepCount;
@@ -461,8 +437,8 @@ namespace ompl_formation
                 Candidate move = std::isfinite(region)
                                      ? lazyRounds(session, current.trajectory, {i}, region, nullptr, state)
                                      : session.solve(current.trajectory,
-                                                     SmootherNlp::Scope::unscreened({i}, current.trajectory,
-                                                                                    constraints()),
+                                                     SmoothingProgram::Scope::unscreened(
+                                                         {i}, current.trajectory, constraints()),
                                                      nullptr, &state.duals, &state.duals);
                 current.iterations += move.iterations;
                 timedOut = session.expired();
@@ -478,14 +454,16 @@ namespace ompl_formation
                     getProgressCallback()(solved, cost, 0.0);
                 ++solved;
             }
-            current.converged = !timedOut && before - cost <= sweepTolerance_ * before;
+            current.outcome = timedOut                                    ? SmoothingOutcome::TimeLimit
+                              : before - cost <= sweepTolerance_ * before ? SmoothingOutcome::Converged
+                                                                          : SmoothingOutcome::IterationLimit;
         }
         current.status = "ipopt: " + std::to_string(sweepCount) + " sweeps of " +
                          std::to_string(numSpacecraft) + " spacecraft" +
                          (std::isfinite(region) ? " (lazy rows), " : ", ") +
-                         (current.converged ? "converged"
-                          : timedOut        ? "time limit"
-                                            : "sweep limit");
+                         (current.converged() ? "converged"
+                          : timedOut          ? "time limit"
+                                              : "sweep limit");
         return current;
     }
 }  // namespace ompl_formation

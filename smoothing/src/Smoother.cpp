@@ -68,7 +68,7 @@ namespace ompl_formation
             check = verifier_.verify(candidate->trajectory);
             // A retry is for a converged optimum that leaves the safety margin between the points; an
             // optimizer stopped by its limits would only be stopped again.
-            if (check->minMarginCertified >= 0.0 || attempt >= marginRetries_ || !candidate->converged)
+            if (check->minMarginCertified >= 0.0 || attempt >= marginRetries_ || !candidate->converged())
                 break;
             Scenario tightened = scenario_;
             tightened.safetyMargin = std::min(0.5, std::max(0.01, 2.0 * scenario_.safetyMargin) *
@@ -86,6 +86,7 @@ namespace ompl_formation
         if (candidate)
         {
             result.status = candidate->status;
+            result.outcome = candidate->outcome;
             result.iterations = candidate->iterations;
             const double cost = SmoothingCost::evaluate(candidate->trajectory, cost_);
             const bool ok = check->ok(tolerance_);
@@ -109,7 +110,7 @@ namespace ompl_formation
             else
                 why << "the optimized trajectory costs more (" << cost << " > " << result.costBefore
                     << "); returned the initial trajectory";
-            if (useCandidate && why.str().empty() && !candidate->converged)
+            if (useCandidate && why.str().empty() && !candidate->converged())
                 why << "the optimizer stopped without converging (" << candidate->status
                     << "); its last iterate passes verification and costs no more: returned it";
             result.fallback = why.str();
@@ -122,6 +123,7 @@ namespace ompl_formation
         else
         {
             result.status = getName() + ": exception";
+            result.outcome = SmoothingOutcome::Exception;
             result.fallback = failure + "; returned the initial trajectory";
         }
         if (!useCandidate)

@@ -163,12 +163,6 @@ TEST_CASE("formation-plan reports bad input with exit code 2 and writes nothing"
     CHECK(r.err.find("--decomposition expects joint or spacecraft") != std::string::npos);
     CHECK_FALSE(fs::exists(out / "summary.json"));
 
-    // The SLP smoother's LPs linearize the Euler map: refused before planning on a zoh scenario.
-    r = run(scenarioPath("simple_maneuver") + " --smoother slp --out " + out.string(), dir);
-    CHECK(r.code == 2);
-    CHECK(r.err.find("--smoother slp needs 'dynamics: euler'") != std::string::npos);
-    CHECK(r.err.find("simple_maneuver.yaml") != std::string::npos);
-    CHECK_FALSE(fs::exists(out / "summary.json"));
 }
 
 TEST_CASE("formation-plan --decomposition spacecraft: the seed's sweeps, recorded in summary.json", "[apps]")

@@ -79,14 +79,14 @@ TEST_CASE(
             smooth(setup, initial,
                    [](IpoptSmoother &s) { s.setDecomposition(IpoptSmoother::Decomposition::PerSpacecraft); });
         checkSound(sweeps);
-        CHECK(sweeps.status.find("converged") != std::string::npos);
+        CHECK(sweeps.outcome == SmoothingOutcome::Converged);
 
         // Rounds end where the box is inactive: a KKT point of the joint NLP, though not necessarily the
         // one joint solve's (on coupled_maneuver the rounds find a cheaper one, 3.27 against 3.41).
         const SmoothingResult rounds =
             smooth(setup, initial, [](IpoptSmoother &s) { s.setTrustRegion(1.0); });
         checkSound(rounds);
-        CHECK(rounds.status.find("Solve_Succeeded") != std::string::npos);
+        CHECK(rounds.outcome == SmoothingOutcome::Converged);
         CHECK(rounds.costAfter <= joint.costAfter * (1.0 + 1e-3));
 
         // Automatic above the screening limit: joint rounds of lazily added rows, no box. They end at a
@@ -112,7 +112,8 @@ TEST_CASE(
         };
         const SmoothingResult lazySweeps = automaticSweeps(true);
         checkSound(lazySweeps);
-        CHECK(lazySweeps.status.find("(lazy rows), converged") != std::string::npos);
+        CHECK(lazySweeps.outcome == SmoothingOutcome::Converged);
+        CHECK(lazySweeps.status.find("(lazy rows)") != std::string::npos);
         CHECK(lazySweeps.costAfter <= sweeps.costAfter * (1.0 + 1e-2));
 
         // They warm-start each spacecraft's NLP from its last multipliers and rows. Without that:

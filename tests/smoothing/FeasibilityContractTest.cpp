@@ -100,7 +100,7 @@ TEST_CASE("Fallback: Ipopt forced to fail returns the input and says so", "[smoo
     const SmoothingResult a = broken.smooth(initial);
     CHECK(a.fallback.find("the optimizer failed") != std::string::npos);
     CHECK(a.fallback.find("returned the initial trajectory") != std::string::npos);
-    CHECK(a.status == "ipopt: exception");
+    CHECK(a.outcome == SmoothingOutcome::Exception);
     CHECK(a.feasible);
     CHECK(a.costAfter == a.costBefore);
     CHECK(a.trajectory.at(20, 0).position == initial.at(20, 0).position);
@@ -111,7 +111,7 @@ TEST_CASE("Fallback: Ipopt forced to fail returns the input and says so", "[smoo
     stopped.setMaxIterations(1);
     stopped.setMarginRetries(0);
     const SmoothingResult b = stopped.smooth(initial);
-    CHECK(b.status == "ipopt: Maximum_Iterations_Exceeded");
+    CHECK(b.outcome == SmoothingOutcome::IterationLimit);
     CHECK(!b.fallback.empty());
     const bool keptIterate = b.fallback.find("without converging") != std::string::npos;
     const bool returnedInput = b.fallback.find("returned the initial trajectory") != std::string::npos;

@@ -59,7 +59,7 @@ TEST_CASE("Example A, quadratic cost: the optimum 12 (|D|^2 + theta^2) / (dt^3 K
     FormationSetup setup(smoothing_test::scenario("example_a"));
     const SmoothingResult r = smooth(setup, smoothing_test::path(setup), CostType::Quadratic, true);
     checkSound(r);
-    CHECK(r.status == "ipopt: Solve_Succeeded");
+    CHECK(r.outcome == SmoothingOutcome::Converged);
     const double k = 40.0, theta = M_PI / 2.0;
     CHECK(r.costAfter == Approx(12.0 * (1400.0 + theta * theta) / (k * (k * k - 1.0))).epsilon(1e-4));
     CHECK(r.costBefore > 5.0 * r.costAfter);  // constant speed is far from quadratic-optimal

@@ -118,13 +118,29 @@ TEST_CASE("SLP: star_rotation_8 reaches Ipopt's cost (no step costs more than st
     CHECK(r.costAfter <= 1.01 * reference.costAfter);
 }
 
-TEST_CASE("SLP smoother: refuses a zoh trajectory with a message naming the model", "[smoothing]")
+TEST_CASE("SLP under zoh: the LPs of the held-input program, exact and as cheap as Ipopt", "[smoothing]")
 {
-    FormationSetup setup(smoothing_test::scenario("example_a"));
-    SlpSmoother slp(setup);
-    TimeParameterization tp(setup.getFormationSpace());
-    tp.configure(setup.getScenario());
-    const SmoothingResult r = slp.smooth(tp.compute(smoothing_test::path(setup)));
-    CHECK(r.fallback.find("zoh") != std::string::npos);
-    CHECK(r.status == "slp: exception");
+    // The same SmoothingProgram that Ipopt solves, linearized: the multiple-shooting defects of Eq. 2.18
+    // become LP rows, and every accepted step is the propagation of its inputs, steered to rest.
+    for (const char *name : {"example_a", "simple_maneuver"})
+    {
+        INFO(name);
+        FormationSetup setup(smoothing_test::scenario(name));
+        TimeParameterization tp(setup.getFormationSpace());
+        tp.configure(setup.getScenario());
+        const Trajectory initial =
+            tp.compute(std::string(name) == "example_a" ? smoothing_test::path(setup)
+                                                        : smoothing_test::simpleManeuverPath(setup));
+        REQUIRE(initial.model().type() == Scenario::Dynamics::Zoh);
+        SlpSmoother slp(setup);
+        const SmoothingResult r = slp.smooth(initial);
+        IpoptSmoother ipopt(setup);
+        const SmoothingResult reference = ipopt.smooth(initial);
+        CHECK(r.feasible);
+        CHECK(r.verification.minMarginCertified >= 0.0);
+        CHECK(r.maxDynamicsResidual < 1e-9);
+        CHECK(r.costAfter < 0.9 * r.costBefore);
+        CHECK(r.costAfter >= r.costLowerBound);
+        CHECK(r.costAfter <= 1.01 * reference.costAfter);
+    }
 }

@@ -49,14 +49,6 @@ namespace ompl_formation::apps
             throw std::invalid_argument("--cost expects l1 or quadratic, got '" + cost + "'");
     }
 
-    void SmoothingStage::checkScenario(const Scenario &scenario) const
-    {
-        if (smoother_ == "slp" && scenario.dynamics != Scenario::Dynamics::Euler)
-            throw std::invalid_argument("--smoother slp needs 'dynamics: euler' in " + scenario.file +
-                                        ": its LPs linearize the seed's Euler map (Eqs. 2.19-2.25), not the "
-                                        "zoh model of held inputs (use --smoother ipopt)");
-    }
-
     bool SmoothingStage::run(const FormationSetup &setup, const ompl::geometric::PathGeometric &path,
                              const std::string &dir, const ProgressLog &log)
     {
@@ -91,6 +83,7 @@ namespace ompl_formation::apps
             result.minMarginFine = result.verification.minMarginFine;
             result.maxDynamicsResidual = result.verification.maxDynamicsResidual;
             result.status = "none";
+            result.outcome = SmoothingOutcome::NotRun;
             result.smoothingTimeS =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         }
@@ -168,6 +161,7 @@ namespace ompl_formation::apps
             .field("min_margin_fine", r.minMarginFine)
             .field("min_margin_certified", r.verification.minMarginCertified)
             .field("max_dynamics_residual", r.maxDynamicsResidual)
+            .field("smoother_outcome", toString(r.outcome))
             .field("smoother_status", r.status)
             .field("smoother_fallback", r.fallback)
             .field("smoothing_iterations", r.iterations)

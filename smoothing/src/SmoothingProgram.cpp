@@ -1,17 +1,17 @@
-#include "SmootherNlp.h"
+#include "SmoothingProgram.h"
 
 #include "ompl_formation/smoothing/ZohDynamics.h"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 namespace ompl_formation
 {
     namespace
     {
-        // Ipopt treats |bound| >= 1e19 (nlp_lower/upper_bound_inf) as no bound.
-        constexpr double unbounded = 1e20;
+        constexpr double unbounded = std::numeric_limits<double>::infinity();
 
         Eigen::Quaterniond toQuaternion(const Eigen::Vector4d &q)
         {
@@ -42,8 +42,8 @@ namespace ompl_formation
         }
     }  // namespace
 
-    std::vector<unsigned int> SmootherNlp::involving(const std::vector<unsigned int> &free,
-                                                     const std::vector<FormationConstraintPtr> &constraints)
+    std::vector<unsigned int> SmoothingProgram::involving(
+        const std::vector<unsigned int> &free, const std::vector<FormationConstraintPtr> &constraints)
     {
         std::vector<unsigned int> out;
         for (unsigned int c = 0; c < constraints.size(); ++c)
@@ -56,14 +56,14 @@ namespace ompl_formation
         return out;
     }
 
-    unsigned int SmootherNlp::firstFreeStep(const Trajectory &trajectory)
+    unsigned int SmoothingProgram::firstFreeStep(const Trajectory &trajectory)
     {
         return trajectory.model().type() == Scenario::Dynamics::Zoh ? 1 : 2;
     }
 
-    SmootherNlp::Scope SmootherNlp::Scope::unscreened(std::vector<unsigned int> free,
-                                                      const Trajectory &trajectory,
-                                                      const std::vector<FormationConstraintPtr> &constraints)
+    SmoothingProgram::Scope SmoothingProgram::Scope::unscreened(
+        std::vector<unsigned int> free, const Trajectory &trajectory,
+        const std::vector<FormationConstraintPtr> &constraints)
     {
         Scope scope;
         const std::vector<unsigned int> rows = involving(free, constraints);
@@ -74,10 +74,9 @@ namespace ompl_formation
         return scope;
     }
 
-    SmootherNlp::Scope SmootherNlp::Scope::screened(const Trajectory &center,
-                                                    const std::vector<FormationConstraintPtr> &constraints,
-                                                    std::vector<unsigned int> free, double positionBox,
-                                                    double quaternionBox, double slack)
+    SmoothingProgram::Scope SmoothingProgram::Scope::screened(
+        const Trajectory &center, const std::vector<FormationConstraintPtr> &constraints,
+        std::vector<unsigned int> free, double positionBox, double quaternionBox, double slack)
     {
         Scope scope;
         scope.positionBox = positionBox;
@@ -102,16 +101,15 @@ namespace ompl_formation
         return scope;
     }
 
-    SmootherNlp::SmootherNlp(const Trajectory &initial,
-                             const std::vector<FormationConstraintPtr> &constraints,
-                             const Eigen::Vector3d &lower, const Eigen::Vector3d &upper, CostType cost,
-                             SmootherProgress progress, Scope scope)
+    SmoothingProgram::SmoothingProgram(const Trajectory &initial,
+                                       const std::vector<FormationConstraintPtr> &constraints,
+                                       const Eigen::Vector3d &lower, const Eigen::Vector3d &upper,
+                                       CostType cost, Scope scope)
         : initial_(initial),
           constraints_(constraints),
           lower_(lower),
           upper_(upper),
           cost_(cost),
-          progress_(std::move(progress)),
           free_(std::move(scope.free)),
           rows_(std::move(scope.rows)),
           numSpacecraft_(initial.numSpacecraft()),
@@ -123,7 +121,7 @@ namespace ompl_formation
                   : cost == CostType::Quadratic ? 16
                                                 : 13),
           firstFree_(firstFreeStep(initial)),
-          solution_(initial),
+          start_(initial),
           positionBox_(scope.positionBox),
           quaternionBox_(scope.quaternionBox)
     {
@@ -145,10 +143,10 @@ namespace ompl_formation
         if (!zoh_)
             for (unsigned int i = 0; i < numSpacecraft_; ++i)
             {
-                solution_.at(1, i).position = solution_.at(0, i).position;
-                solution_.at(1, i).attitude = solution_.at(0, i).attitude;
+                start_.at(1, i).position = start_.at(0, i).position;
+                start_.at(1, i).attitude = start_.at(0, i).attitude;
             }
-        solution_.rebuild();
+        start_.rebuild();
         slot_.assign(numSpacecraft_, -1);
         for (unsigned int s = 0; s < numFree_; ++s)
         {
@@ -170,7 +168,7 @@ namespace ompl_formation
             constraintInvolved_[row.constraint] = freeInvolved(constraint);
             assert(!constraintInvolved_[row.constraint].empty());
             scratch_.clear();
-            constraint.gradient(solution_.snapshot(row.step), AttitudeCoordinates::Quaternion, scratch_, 0);
+            constraint.gradient(start_.snapshot(row.step), AttitudeCoordinates::Quaternion, scratch_, 0);
             for (const GradientEntry &g : scratch_)
                 if (slot_[g.index / 7] >= 0)
                     pattern.push_back(static_cast<unsigned int>(g.index));
@@ -186,17 +184,16 @@ namespace ompl_formation
         {
             snapshots_[k].resize(numSpacecraft_);
             for (unsigned int i = 0; i < numSpacecraft_; ++i)
-                snapshots_[k].set(i, solution_.at(k, i).position, solution_.at(k, i).attitude);
+                snapshots_[k].set(i, start_.at(k, i).position, start_.at(k, i).attitude);
         }
         if (zoh_)
             rotations_.resize(static_cast<std::size_t>(numSteps_) * numFree_);
         else
             inputs_.resize(static_cast<std::size_t>(numSteps_) * numFree_);
         buildStructure();
-        buildHessianStructure();
     }
 
-    std::vector<unsigned int> SmootherNlp::freeInvolved(const FormationConstraint &constraint) const
+    std::vector<unsigned int> SmoothingProgram::freeInvolved(const FormationConstraint &constraint) const
     {
         std::vector<unsigned int> involved;
         for (const unsigned int i : constraint.spacecraft())
@@ -205,7 +202,8 @@ namespace ompl_formation
         return involved;
     }
 
-    SmootherNlp::HessianBlock SmootherNlp::makeBlock(std::vector<std::size_t> vars, EntrySlots &slots)
+    SmoothingProgram::HessianBlock SmoothingProgram::makeBlock(std::vector<std::size_t> vars,
+                                                               EntrySlots &slots)
     {
         HessianBlock block;
         block.vars = std::move(vars);
@@ -213,8 +211,8 @@ namespace ompl_formation
         for (std::size_t a = 0; a < block.vars.size(); ++a)
             for (std::size_t b = 0; b <= a; ++b)
             {
-                const auto row = static_cast<Ipopt::Index>(std::max(block.vars[a], block.vars[b]));
-                const auto col = static_cast<Ipopt::Index>(std::min(block.vars[a], block.vars[b]));
+                const auto row = static_cast<int>(std::max(block.vars[a], block.vars[b]));
+                const auto col = static_cast<int>(std::min(block.vars[a], block.vars[b]));
                 const std::size_t key = static_cast<std::size_t>(row) * numVariables_ + col;
                 const auto [slot, added] = slots.try_emplace(key, hessianEntries_.size());
                 if (added)
@@ -224,7 +222,7 @@ namespace ompl_formation
         return block;
     }
 
-    void SmootherNlp::buildHessianStructure()
+    void SmoothingProgram::buildHessianStructure()
     {
         // Blocks overlap (the collision rows of one step share positions): overlapping entries share a
         // slot, since Ipopt hands duplicates on to MUMPS, which sorts and assembles them at every
@@ -279,8 +277,8 @@ namespace ompl_formation
     }
 
     template <typename Gradient>
-    void SmootherNlp::addDifferencedHessian(const HessianBlock &block, double weight, Gradient gradient,
-                                            double *values)
+    void SmoothingProgram::addDifferencedHessian(const HessianBlock &block, double weight, Gradient gradient,
+                                                 double *values)
     {
         if (weight == 0.0)
             return;
@@ -295,7 +293,7 @@ namespace ompl_formation
                 values[block.slots[a * (a + 1) / 2 + b]] += 0.5 * weight * (hessian(a, b) + hessian(b, a));
     }
 
-    std::vector<std::size_t> SmootherNlp::rowVariables(std::size_t r) const
+    std::vector<std::size_t> SmoothingProgram::rowVariables(std::size_t r) const
     {
         std::vector<std::size_t> vars;
         for (const unsigned int code : constraintCoordinates_[rows_[r].constraint])
@@ -303,8 +301,9 @@ namespace ompl_formation
         return vars;
     }
 
-    void SmootherNlp::localGradient(const FormationConstraint &constraint, const FormationSnapshot &snapshot,
-                                    const std::vector<unsigned int> &coordinates, double *out)
+    void SmoothingProgram::localGradient(const FormationConstraint &constraint,
+                                         const FormationSnapshot &snapshot,
+                                         const std::vector<unsigned int> &coordinates, double *out)
     {
         std::fill(out, out + coordinates.size(), 0.0);
         scratch_.clear();
@@ -319,13 +318,11 @@ namespace ompl_formation
         }
     }
 
-    void SmootherNlp::buildStructure()
+    void SmoothingProgram::buildStructure()
     {
         entries_.clear();
-        Ipopt::Index row = 0;
-        const auto add = [this](Ipopt::Index r, std::size_t col) {
-            entries_.push_back({r, static_cast<Ipopt::Index>(col)});
-        };
+        int row = 0;
+        const auto add = [this](int r, std::size_t col) { entries_.push_back({r, static_cast<int>(col)}); };
         if (zoh_)
             buildZohStructure(row);
         else
@@ -366,7 +363,8 @@ namespace ompl_formation
         numRows_ = row;
     }
 
-    SmootherNlp::Inputs SmootherNlp::computeInputs(const double *x, unsigned int k, unsigned int s) const
+    SmoothingProgram::Inputs SmoothingProgram::computeInputs(const double *x, unsigned int k,
+                                                             unsigned int s) const
     {
         const bool last = k + 2 > numSteps_;
         const unsigned int k2 = last ? k + 1 : k + 2;
@@ -376,7 +374,7 @@ namespace ompl_formation
             {quaternion(x, k, i), quaternion(x, k + 1, i), quaternion(x, k2, i)}, last);
     }
 
-    void SmootherNlp::update(const double *x)
+    void SmoothingProgram::update(const double *x)
     {
         if (cachedX_.size() == numVariables_ && std::equal(cachedX_.begin(), cachedX_.end(), x))
             return;
@@ -397,26 +395,12 @@ namespace ompl_formation
             }
     }
 
-    bool SmootherNlp::get_nlp_info(Ipopt::Index &n, Ipopt::Index &m, Ipopt::Index &nnz_jac_g,
-                                   Ipopt::Index &nnz_h_lag, IndexStyleEnum &index_style)
+    void SmoothingProgram::bounds(double *x_l, double *x_u, double *g_l, double *g_u) const
     {
-        n = static_cast<Ipopt::Index>(numVariables_);
-        m = static_cast<Ipopt::Index>(numRows_);
-        nnz_jac_g = static_cast<Ipopt::Index>(entries_.size());
-        nnz_h_lag = static_cast<Ipopt::Index>(hessianEntries_.size());
-        index_style = C_STYLE;
-        return true;
-    }
-
-    bool SmootherNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number *x_l, Ipopt::Number *x_u, Ipopt::Index m,
-                                      Ipopt::Number *g_l, Ipopt::Number *g_u)
-    {
-        if (static_cast<std::size_t>(n) != numVariables_ || static_cast<std::size_t>(m) != numRows_)
-            return false;
         for (unsigned int k = 0; k <= numSteps_; ++k)
             for (unsigned int f = 0; f < numFree_; ++f)
             {
-                const SpacecraftSample &s = solution_.at(k, free_[f]);
+                const SpacecraftSample &s = start_.at(k, free_[f]);
                 const Eigen::Vector4d q = s.attitude.coeffs();
                 for (unsigned int c = 7; c < stride_; ++c)
                 {
@@ -462,19 +446,14 @@ namespace ompl_formation
             g_l[r] = r < modelRows_ ? model : 0.0;
             g_u[r] = r < modelRows_ ? model : r < modelRows_ + rows_.size() ? unbounded : 0.0;
         }
-        return true;
     }
 
-    bool SmootherNlp::get_starting_point(Ipopt::Index, bool init_x, Ipopt::Number *x, bool init_z,
-                                         Ipopt::Number *z_L, Ipopt::Number *z_U, Ipopt::Index,
-                                         bool init_lambda, Ipopt::Number *lambda)
+    void SmoothingProgram::startingPoint(double *x, double splitOffset) const
     {
-        if (!init_x || ((init_z || init_lambda) && !warmStart(z_L, z_U, lambda)))
-            return false;
         for (unsigned int k = 0; k <= numSteps_; ++k)
             for (unsigned int f = 0; f < numFree_; ++f)
             {
-                const SpacecraftSample &s = solution_.at(k, free_[f]);
+                const SpacecraftSample &s = start_.at(k, free_[f]);
                 Eigen::Map<Eigen::Vector3d>(x + var(k, f, 0)) = s.position;
                 Eigen::Map<Eigen::Vector4d>(x + var(k, f, 3)) = s.attitude.coeffs();
                 if (zoh_)
@@ -489,49 +468,58 @@ namespace ompl_formation
             for (unsigned int k = 0; k < numSteps_; ++k)
                 for (unsigned int f = 0; f < numFree_; ++f)
                 {
-                    const SpacecraftSample &s = solution_.at(k, free_[f]);
-                    // u = p - n strictly inside p, n >= 0: the interior-point method starts off the boundary.
+                    const SpacecraftSample &s = start_.at(k, free_[f]);
                     for (unsigned int c = 0; c < 3; ++c)
                     {
-                        x[positivePart(k, f, c)] = std::max(s.force(c), 0.0) + 1e-4;
-                        x[negativePart(k, f, c)] = std::max(-s.force(c), 0.0) + 1e-4;
-                        x[positivePart(k, f, 3 + c)] = std::max(s.torque(c), 0.0) + 1e-4;
-                        x[negativePart(k, f, 3 + c)] = std::max(-s.torque(c), 0.0) + 1e-4;
+                        x[positivePart(k, f, c)] = std::max(s.force(c), 0.0) + splitOffset;
+                        x[negativePart(k, f, c)] = std::max(-s.force(c), 0.0) + splitOffset;
+                        x[positivePart(k, f, 3 + c)] = std::max(s.torque(c), 0.0) + splitOffset;
+                        x[negativePart(k, f, 3 + c)] = std::max(-s.torque(c), 0.0) + splitOffset;
                     }
                 }
-        return true;
     }
 
-    bool SmootherNlp::setWarmStart(Duals duals)
+    bool SmoothingProgram::fits(const Duals &duals) const
     {
         const std::size_t splitRows = numRows_ - modelRows_ - rows_.size();
-        if (duals.lowerBound.size() != numVariables_ || duals.upperBound.size() != numVariables_ ||
-            duals.model.size() != modelRows_ || duals.split.size() != splitRows ||
-            duals.path.size() != duals.rows.size())
-            return false;
-        warm_ = std::move(duals);
-        return true;
+        return !duals.empty() && duals.lowerBound.size() == numVariables_ &&
+               duals.upperBound.size() == numVariables_ && duals.model.size() == modelRows_ &&
+               duals.split.size() == splitRows && duals.path.size() == duals.rows.size();
     }
 
-    bool SmootherNlp::warmStart(double *z_L, double *z_U, double *lambda) const
+    bool SmoothingProgram::writeMultipliers(const Duals &warm, double *z_L, double *z_U, double *lambda) const
     {
-        if (warm_.empty())
+        if (!fits(warm))
             return false;
-        std::copy(warm_.lowerBound.begin(), warm_.lowerBound.end(), z_L);
-        std::copy(warm_.upperBound.begin(), warm_.upperBound.end(), z_U);
-        std::copy(warm_.model.begin(), warm_.model.end(), lambda);
+        std::copy(warm.lowerBound.begin(), warm.lowerBound.end(), z_L);
+        std::copy(warm.upperBound.begin(), warm.upperBound.end(), z_U);
+        std::copy(warm.model.begin(), warm.model.end(), lambda);
         for (std::size_t r = 0; r < rows_.size(); ++r)
         {
-            const auto found = std::lower_bound(warm_.rows.begin(), warm_.rows.end(), rows_[r]);
-            const bool kept = found != warm_.rows.end() && !(rows_[r] < *found);
+            const auto found = std::lower_bound(warm.rows.begin(), warm.rows.end(), rows_[r]);
+            const bool kept = found != warm.rows.end() && !(rows_[r] < *found);
             lambda[modelRows_ + r] =
-                kept ? warm_.path[static_cast<std::size_t>(found - warm_.rows.begin())] : 0.0;
+                kept ? warm.path[static_cast<std::size_t>(found - warm.rows.begin())] : 0.0;
         }
-        std::copy(warm_.split.begin(), warm_.split.end(), lambda + modelRows_ + rows_.size());
+        std::copy(warm.split.begin(), warm.split.end(), lambda + modelRows_ + rows_.size());
         return true;
     }
 
-    bool SmootherNlp::eval_f(Ipopt::Index, const Ipopt::Number *x, bool, Ipopt::Number &obj_value)
+    SmoothingProgram::Duals SmoothingProgram::multipliers(const double *z_L, const double *z_U,
+                                                          const double *lambda) const
+    {
+        Duals duals;
+        const double *path = lambda + modelRows_, *split = path + rows_.size();
+        duals.lowerBound.assign(z_L, z_L + numVariables_);
+        duals.upperBound.assign(z_U, z_U + numVariables_);
+        duals.model.assign(lambda, path);
+        duals.rows = rows_;
+        duals.path.assign(path, split);
+        duals.split.assign(split, lambda + numRows_);
+        return duals;
+    }
+
+    bool SmoothingProgram::cost(const double *x, double &obj_value)
     {
         double sum = 0.0;
         if (cost_ == CostType::L1)
@@ -553,13 +541,13 @@ namespace ompl_formation
         return std::isfinite(obj_value);
     }
 
-    bool SmootherNlp::eval_grad_f(Ipopt::Index, const Ipopt::Number *x, bool, Ipopt::Number *grad_f)
+    void SmoothingProgram::costGradient(const double *x, double *grad_f)
     {
         std::fill(grad_f, grad_f + numVariables_, 0.0);
         if (cost_ == CostType::L1)
         {
             std::fill(grad_f + splitBase_, grad_f + numVariables_, dt_);
-            return true;
+            return;
         }
         if (zoh_)
         {
@@ -575,7 +563,7 @@ namespace ompl_formation
                         grad_f[var(k, s, torqueColumn + c)] = 2.0 * dt_ * x[var(k, s, torqueColumn + c)];
                     }
                 }
-            return true;
+            return;
         }
         update(x);
         for (unsigned int k = 0; k < numSteps_; ++k)
@@ -591,10 +579,9 @@ namespace ompl_formation
                         grad_f[var(k + m, s, 3 + d)] += dq(d);
                 }
             }
-        return true;
     }
 
-    bool SmootherNlp::eval_g(Ipopt::Index, const Ipopt::Number *x, bool, Ipopt::Index, Ipopt::Number *g)
+    bool SmoothingProgram::rows(const double *x, double *g)
     {
         update(x);
         std::size_t row = 0;
@@ -625,21 +612,8 @@ namespace ompl_formation
         return true;
     }
 
-    bool SmootherNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number *x, bool, Ipopt::Index,
-                                 Ipopt::Index nele_jac, Ipopt::Index *iRow, Ipopt::Index *jCol,
-                                 Ipopt::Number *values)
+    void SmoothingProgram::jacobian(const double *x, double *values)
     {
-        if (static_cast<std::size_t>(nele_jac) != entries_.size())
-            return false;
-        if (values == nullptr)
-        {
-            for (std::size_t e = 0; e < entries_.size(); ++e)
-            {
-                iRow[e] = entries_[e].row;
-                jCol[e] = entries_[e].col;
-            }
-            return true;
-        }
         update(x);
         std::size_t e = 0;
         if (zoh_)
@@ -682,24 +656,18 @@ namespace ompl_formation
                     }
                 }
         assert(e == entries_.size());
-        return true;
     }
 
-    bool SmootherNlp::eval_h(Ipopt::Index, const Ipopt::Number *x, bool, Ipopt::Number obj_factor,
-                             Ipopt::Index, const Ipopt::Number *lambda, bool, Ipopt::Index nele_hess,
-                             Ipopt::Index *iRow, Ipopt::Index *jCol, Ipopt::Number *values)
+    const std::vector<SmoothingProgram::Entry> &SmoothingProgram::hessianEntries()
     {
-        if (static_cast<std::size_t>(nele_hess) != hessianEntries_.size())
-            return false;
-        if (values == nullptr)
-        {
-            for (std::size_t e = 0; e < hessianEntries_.size(); ++e)
-            {
-                iRow[e] = hessianEntries_[e].row;
-                jCol[e] = hessianEntries_[e].col;
-            }
-            return true;
-        }
+        if (hessianEntries_.empty())
+            buildHessianStructure();
+        return hessianEntries_;
+    }
+
+    void SmoothingProgram::hessian(const double *x, double obj_factor, const double *lambda, double *values)
+    {
+        hessianEntries();
         update(x);
         std::fill(values, values + hessianEntries_.size(), 0.0);
         work_.assign(x, x + numVariables_);
@@ -772,17 +740,16 @@ namespace ompl_formation
             for (const unsigned int i : involved)
                 snap.set(i, position(x, k, i), toQuaternion(quaternion(x, k, i)));
         }
-        return true;
     }
 
-    Eigen::Vector3d SmootherNlp::forceAt(const double *x, unsigned int k, unsigned int s) const
+    Eigen::Vector3d SmoothingProgram::forceAt(const double *x, unsigned int k, unsigned int s) const
     {
         return (Eigen::Map<const Eigen::Vector3d>(x + var(k + 1, s, velocityColumn)) -
                 Eigen::Map<const Eigen::Vector3d>(x + var(k, s, velocityColumn))) /
                dt_;
     }
 
-    Eigen::Vector3d SmootherNlp::torqueAt(const double *x, unsigned int k, unsigned int s) const
+    Eigen::Vector3d SmoothingProgram::torqueAt(const double *x, unsigned int k, unsigned int s) const
     {
         if (cost_ == CostType::Quadratic)
             return Eigen::Map<const Eigen::Vector3d>(x + var(k, s, torqueColumn));
@@ -792,15 +759,17 @@ namespace ompl_formation
         return torque;
     }
 
-    std::vector<std::pair<std::size_t, double>> SmootherNlp::torqueVariables(unsigned int k, unsigned int s,
-                                                                             unsigned int c) const
+    std::vector<std::pair<std::size_t, double>> SmoothingProgram::torqueVariables(unsigned int k,
+                                                                                  unsigned int s,
+                                                                                  unsigned int c) const
     {
         if (cost_ == CostType::Quadratic)
             return {{var(k, s, torqueColumn + c), 1.0}};
         return {{positivePart(k, s, 3 + c), 1.0}, {negativePart(k, s, 3 + c), -1.0}};
     }
 
-    HeldInputDynamics::Rotation SmootherNlp::rotation(const double *x, unsigned int k, unsigned int s) const
+    HeldInputDynamics::Rotation SmoothingProgram::rotation(const double *x, unsigned int k,
+                                                           unsigned int s) const
     {
         const std::size_t index = static_cast<std::size_t>(k) * numFree_ + s;
         const Eigen::Map<const Eigen::Vector3d> rate(x + var(k, s, rateColumn)),
@@ -811,11 +780,9 @@ namespace ompl_formation
         return integrator_.rotate(initial_.inertia(free_[s]), rate, torque, dt_, dt_, true);
     }
 
-    void SmootherNlp::buildZohStructure(Ipopt::Index &row)
+    void SmoothingProgram::buildZohStructure(int &row)
     {
-        const auto add = [this](Ipopt::Index r, std::size_t col) {
-            entries_.push_back({r, static_cast<Ipopt::Index>(col)});
-        };
+        const auto add = [this](int r, std::size_t col) { entries_.push_back({r, static_cast<int>(col)}); };
         // Per step and free spacecraft: 3 position, 4 attitude and 3 rate defects.
         for (unsigned int k = 0; k < numSteps_; ++k)
             for (unsigned int s = 0; s < numFree_; ++s)
@@ -824,7 +791,7 @@ namespace ompl_formation
                     for (const std::size_t v : {var(k + 1, s, c), var(k, s, c), var(k, s, velocityColumn + c),
                                                 var(k + 1, s, velocityColumn + c)})
                         add(row, v);
-                const auto addInputs = [&](Ipopt::Index r)
+                const auto addInputs = [&](int r)
                 {
                     for (unsigned int c = 0; c < 3; ++c)
                         add(r, var(k, s, rateColumn + c));
@@ -854,14 +821,14 @@ namespace ompl_formation
                     add(row, var(numSteps_, s, 3 + c));
     }
 
-    Eigen::Matrix<double, 3, 4> SmootherNlp::goalRows(unsigned int s) const
+    Eigen::Matrix<double, 3, 4> SmoothingProgram::goalRows(unsigned int s) const
     {
         // conj(goal) * q = Q(conj(goal)) q (Eq. 2.25's matrix); the goal is the initial trajectory's end.
         const Eigen::Quaterniond &goal = initial_.at(numSteps_, free_[s]).attitude;
         return DiscreteDynamics::rateMatrix(goal.conjugate().coeffs()).topRows<3>();
     }
 
-    void SmootherNlp::zohRows(const double *x, double *g, std::size_t &row) const
+    void SmoothingProgram::zohRows(const double *x, double *g, std::size_t &row) const
     {
         const double half = 0.5 * dt_;
         for (unsigned int k = 0; k < numSteps_; ++k)
@@ -888,7 +855,7 @@ namespace ompl_formation
         }
     }
 
-    void SmootherNlp::zohJacobian(const double *x, double *values, std::size_t &e) const
+    void SmoothingProgram::zohJacobian(const double *x, double *values, std::size_t &e) const
     {
         const unsigned int torqueEntries = cost_ == CostType::Quadratic ? 1 : 2;
         for (unsigned int k = 0; k < numSteps_; ++k)
@@ -933,7 +900,7 @@ namespace ompl_formation
         }
     }
 
-    void SmootherNlp::zohHessian(const double *, double objFactor, const double *lambda, double *values)
+    void SmoothingProgram::zohHessian(const double *, double objFactor, const double *lambda, double *values)
     {
         // Central differences of the exact gradient of -lq . (q(k) * p(w, M)) - lw . w'(w, M) in
         // (q(k), w(k), M(k)) (10 coordinates; M moved through its first variable), then scattered onto
@@ -989,52 +956,35 @@ namespace ompl_formation
             }
     }
 
-    bool SmootherNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number obj_value,
-                                            Ipopt::Number inf_pr, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                                            Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
-                                            const Ipopt::IpoptData *, Ipopt::IpoptCalculatedQuantities *)
+    double SmoothingProgram::boxUse(const double *x) const
     {
-        iterations_ = iter;
-        if (progress_)
-            progress_(iter, obj_value, inf_pr);
-        return true;
-    }
-
-    void SmootherNlp::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index, const Ipopt::Number *x,
-                                        const Ipopt::Number *z_L, const Ipopt::Number *z_U, Ipopt::Index,
-                                        const Ipopt::Number *, const Ipopt::Number *lambda, Ipopt::Number,
-                                        const Ipopt::IpoptData *, Ipopt::IpoptCalculatedQuantities *)
-    {
-        status_ = status;
-        if (x == nullptr)
-            return;
-        if (z_L != nullptr && z_U != nullptr && lambda != nullptr)
-        {
-            const double *path = lambda + modelRows_, *split = path + rows_.size();
-            duals_.lowerBound.assign(z_L, z_L + numVariables_);
-            duals_.upperBound.assign(z_U, z_U + numVariables_);
-            duals_.model.assign(lambda, path);
-            duals_.rows = rows_;
-            duals_.path.assign(path, split);
-            duals_.split.assign(split, lambda + numRows_);
-        }
-        boxActive_ = false;
+        double used = 0.0;
         for (unsigned int k = firstFree_; k < numSteps_; ++k)
             for (unsigned int f = 0; f < numFree_; ++f)
             {
-                const SpacecraftSample &s = solution_.at(k, free_[f]);
+                const SpacecraftSample &s = start_.at(k, free_[f]);
                 for (unsigned int c = 0; c < 7; ++c)
                 {
                     const double box = c < 3 ? positionBox_ : quaternionBox_;
                     const double from = c < 3 ? s.position(c) : s.attitude.coeffs()(c - 3);
-                    if (std::abs(x[var(k, f, c)] - from) >= box * (1.0 - 1e-6))
-                        boxActive_ = true;
+                    used = std::max(used, std::abs(x[var(k, f, c)] - from) / box);
                 }
             }
+        return used;
+    }
+
+    bool SmoothingProgram::onBox(const double *x) const
+    {
+        return boxUse(x) >= 1.0 - 1e-6;
+    }
+
+    Trajectory SmoothingProgram::trajectoryAt(const double *x) const
+    {
+        Trajectory solution = start_;
         for (unsigned int k = 0; k <= numSteps_; ++k)
             for (const unsigned int i : free_)
             {
-                SpacecraftSample &sample = solution_.at(k, i);
+                SpacecraftSample &sample = solution.at(k, i);
                 sample.position = position(x, k, i);
                 sample.attitude = toQuaternion(quaternion(x, k, i));
                 if (zoh_)
@@ -1047,12 +997,13 @@ namespace ompl_formation
                 }
             }
         // Zoh: the states become the propagation of the inputs, so the written trajectory is the motion
-        // its inputs produce whatever the defects Ipopt left; the last two steps then absorb the end error
-        // those defects add up to (Ipopt's tolerance), and the check between the points decides.
-        solution_.rebuild();
+        // its inputs produce whatever the defects the solver left; the last two steps then absorb the end
+        // error those defects add up to (the solver's tolerance), and the check between the points decides.
+        solution.rebuild();
         if (const auto *zoh = dynamic_cast<const ZohDynamics *>(&initial_.model()))
             for (const unsigned int i : free_)
-                zoh->steerToRest(solution_, i, initial_.at(numSteps_, i).position,
+                zoh->steerToRest(solution, i, initial_.at(numSteps_, i).position,
                                  initial_.at(numSteps_, i).attitude);
+        return solution;
     }
 }  // namespace ompl_formation

@@ -1,12 +1,10 @@
-#ifndef OMPL_FORMATION_SMOOTHING_SRC_SMOOTHER_NLP_
-#define OMPL_FORMATION_SMOOTHING_SRC_SMOOTHER_NLP_
+#ifndef OMPL_FORMATION_SMOOTHING_SRC_SMOOTHING_PROGRAM_
+#define OMPL_FORMATION_SMOOTHING_SRC_SMOOTHING_PROGRAM_
 
 #include "StepInputs.h"
 #include "ompl_formation/smoothing/DiscreteDynamics.h"
 #include "ompl_formation/smoothing/HeldInputDynamics.h"
 #include "ompl_formation/smoothing/Smoother.h"
-
-#include <IpTNLP.hpp>
 
 #include <array>
 #include <limits>
@@ -16,10 +14,14 @@
 
 namespace ompl_formation
 {
-    /** \brief Ipopt adapter of IpoptSmoother (private). It optimizes the spacecraft of a Scope (all of
-        them for the joint problem, one for the seed's per-spacecraft decomposition), the others staying
-        as in the initial trajectory. Variable x[(k F + s) B + c] for the s-th free spacecraft (F of
-        them), k = 0..K: c = 0..2 r(k), c = 3..6 q(k) (x, y, z, w); with the trajectory's model
+    /** \brief The smoothing problem as a sparse nonlinear program that knows no solver (private; the
+        shape of ocp/'s transcription): variable layout, bounds, the dynamics rows, the path-constraint
+        rows, the cost, and their first and second derivatives with their sparsity. IpoptSmoothingNlp
+        hands it to Ipopt; ProgramLp linearizes it into the LPs of the seed's SLP (section 2.2.2). It
+        optimizes the spacecraft of a Scope (all of them for the joint problem, one for the seed's
+        per-spacecraft decomposition), the others staying as in the initial trajectory. Variable x[(k F + s) B
+       + c] for the s-th free spacecraft (F of them), k = 0..K: c = 0..2 r(k), c = 3..6 q(k) (x, y, z, w);
+       with the trajectory's model
         - EulerDynamics (B = 7): nothing else per point; the inputs are the functions of r and q of
           Eqs. 2.22-2.25, and the model rows are |q|^2 = 1 at the free points k = 2..K-1;
         - ZohDynamics (direct multiple shooting of Eq. 2.18): c = 7..9 r-dot(k), 10..12 w(k), and for the
@@ -28,13 +30,13 @@ namespace ompl_formation
           are, per step k < K and free spacecraft, r(k+1) - r(k) - dt (r-dot(k) + r-dot(k+1)) / 2
           (exact, linear), q(k+1) - q(k) * p(w(k), M(k)) and w(k+1) - w'(w(k), M(k)) with p, w' the turn
           and rate of HeldInputDynamics (first derivatives exact; Hessian blocks by central
-          differences of them); then per free spacecraft vec(conj(goal) q(K)) = 0. The free points are
-          k = 1..K-1 (k = 0 and K at rest at the ends; q(K) is free, held by the terminal rows).
-        For the L1 cost then, per (k < K, s) and input component u (T(k), then M(k)), its positive and
-        negative parts p, n >= 0. Rows: the model rows, the safe margins of the Scope's (step,
+          differences of these exact first derivatives, hessian()); then per free spacecraft vec(conj(goal)
+       q(K)) = 0. The free points are k = 1..K-1 (k = 0 and K at rest at the ends; q(K) is free, held by the
+       terminal rows). For the L1 cost then, per (k < K, s) and input component u (T(k), then M(k)), its
+       positive and negative parts p, n >= 0. Rows: the model rows, the safe margins of the Scope's (step,
         constraint) pairs, then (L1) u - p + n = 0 for every input component; the L1 cost is
         dt sum (p + n). */
-    class SmootherNlp : public Ipopt::TNLP
+    class SmoothingProgram
     {
       public:
         /** \brief One path constraint row: constraint \a constraint (index) at point \a step. */
@@ -98,54 +100,73 @@ namespace ompl_formation
             bool empty() const { return lowerBound.empty(); }
         };
 
-        SmootherNlp(const Trajectory &initial, const std::vector<FormationConstraintPtr> &constraints,
-                    const Eigen::Vector3d &lower, const Eigen::Vector3d &upper, CostType cost,
-                    SmootherProgress progress, Scope scope);
+        /** \brief One nonzero of the constraint Jacobian or of the lower triangle of the Hessian. */
+        struct Entry
+        {
+            int row, col;
+        };
 
-        /** \brief The last point Ipopt reported (finalize_solution), rebuilt. */
-        const Trajectory &solution() const { return solution_; }
-        /** \brief Start the multipliers from \a duals (the path rows they lack at 0) when Ipopt asks for
-            them (warm_start_init_point yes). False, and nothing set, if \a duals do not fit this NLP (an
-            NLP over other spacecraft, or with the other cost). */
-        bool setWarmStart(Duals duals);
-        /** \brief The multipliers of the last point Ipopt reported (finalize_solution). */
-        const Duals &duals() const { return duals_; }
-        /** \brief Ipopt's final status. */
-        Ipopt::SolverReturn status() const { return status_; }
-        /** \brief Whether some free variable of the last point ended on the Scope's box (within
-            1e-6 of its size): if not, the box did not restrict the solution. */
-        bool boxActive() const { return boxActive_; }
-        /** \brief Iterations seen by the intermediate callback. */
-        int iterations() const { return iterations_; }
+        /** \brief The program of smoothing \a initial (its model decides the layout) under
+            \a constraints in the workspace [\a lower, \a upper] with \a cost, over \a scope. */
+        SmoothingProgram(const Trajectory &initial, const std::vector<FormationConstraintPtr> &constraints,
+                         const Eigen::Vector3d &lower, const Eigen::Vector3d &upper, CostType cost,
+                         Scope scope);
 
-        bool get_nlp_info(Ipopt::Index &n, Ipopt::Index &m, Ipopt::Index &nnz_jac_g, Ipopt::Index &nnz_h_lag,
-                          IndexStyleEnum &index_style) override;
-        bool get_bounds_info(Ipopt::Index n, Ipopt::Number *x_l, Ipopt::Number *x_u, Ipopt::Index m,
-                             Ipopt::Number *g_l, Ipopt::Number *g_u) override;
-        bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number *x, bool init_z,
-                                Ipopt::Number *z_L, Ipopt::Number *z_U, Ipopt::Index m, bool init_lambda,
-                                Ipopt::Number *lambda) override;
-        bool eval_f(Ipopt::Index n, const Ipopt::Number *x, bool new_x, Ipopt::Number &obj_value) override;
-        bool eval_grad_f(Ipopt::Index n, const Ipopt::Number *x, bool new_x, Ipopt::Number *grad_f) override;
-        bool eval_g(Ipopt::Index n, const Ipopt::Number *x, bool new_x, Ipopt::Index m,
-                    Ipopt::Number *g) override;
-        bool eval_jac_g(Ipopt::Index n, const Ipopt::Number *x, bool new_x, Ipopt::Index m,
-                        Ipopt::Index nele_jac, Ipopt::Index *iRow, Ipopt::Index *jCol,
-                        Ipopt::Number *values) override;
-        bool eval_h(Ipopt::Index n, const Ipopt::Number *x, bool new_x, Ipopt::Number obj_factor,
-                    Ipopt::Index m, const Ipopt::Number *lambda, bool new_lambda, Ipopt::Index nele_hess,
-                    Ipopt::Index *iRow, Ipopt::Index *jCol, Ipopt::Number *values) override;
-        bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
-                                   Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu,
-                                   Ipopt::Number d_norm, Ipopt::Number regularization_size,
-                                   Ipopt::Number alpha_du, Ipopt::Number alpha_pr, Ipopt::Index ls_trials,
-                                   const Ipopt::IpoptData *ip_data,
-                                   Ipopt::IpoptCalculatedQuantities *ip_cq) override;
-        void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number *x,
-                               const Ipopt::Number *z_L, const Ipopt::Number *z_U, Ipopt::Index m,
-                               const Ipopt::Number *g, const Ipopt::Number *lambda, Ipopt::Number obj_value,
-                               const Ipopt::IpoptData *ip_data,
-                               Ipopt::IpoptCalculatedQuantities *ip_cq) override;
+        /** \brief Number of variables. */
+        std::size_t numVariables() const { return numVariables_; }
+        /** \brief Number of rows: the model rows, the path rows (Scope order), the L1 split rows. */
+        std::size_t numRows() const { return numRows_; }
+        /** \brief Number of model rows (they come first). */
+        std::size_t numModelRows() const { return modelRows_; }
+        /** \brief The path rows, in their row order (after the model rows). */
+        const std::vector<PathRow> &pathRows() const { return rows_; }
+        /** \brief Whether the cost is L1 (linear in the split variables, which then have rows). */
+        CostType cost() const { return cost_; }
+
+        /** \brief Variable bounds and row bounds (each array sized as above); +-infinity where there is
+            none. Rows: equalities for the model and split rows, margin >= 0 for the path rows. */
+        void bounds(double *xLower, double *xUpper, double *gLower, double *gUpper) const;
+        /** \brief The initial trajectory as a point; the L1 split variables get p - n = u with
+            min(p, n) = \a splitOffset (an interior-point start wants them off their bound). */
+        void startingPoint(double *x, double splitOffset) const;
+        /** \brief The cost at \a x (dt-weighted L1 or squared inputs); false if not finite. */
+        bool cost(const double *x, double &value);
+        /** \brief Its gradient (numVariables() values). */
+        void costGradient(const double *x, double *gradient);
+        /** \brief The row values at \a x (numRows()); false if one is not finite. */
+        bool rows(const double *x, double *g);
+        /** \brief The nonzeros of the row Jacobian, in the order jacobian() fills them. */
+        const std::vector<Entry> &jacobianEntries() const { return entries_; }
+        /** \brief The Jacobian's values at \a x, in the order of jacobianEntries(). */
+        void jacobian(const double *x, double *values);
+        /** \brief The nonzeros of the lower triangle of the Hessian of the Lagrangian (built on first use:
+            the LPs never need it). */
+        const std::vector<Entry> &hessianEntries();
+        /** \brief The Hessian of objFactor f + lambda . g at \a x in the order of hessianEntries(): exact
+            where the terms are quadratic (|q|^2, the quadratic cost), else central differences (step
+            1e-5) of the exact first derivatives (the rotation step, the constraint margins), so its
+            error is O(1e-10) relative, not zero. */
+        void hessian(const double *x, double objFactor, const double *lambda, double *values);
+
+        /** \brief The trajectory of point \a x: its states, then (ZohDynamics) the propagation of its
+            inputs with the last two steps re-chosen to end at rest at the goal, so it is exactly the
+            motion its inputs produce whatever defects the solver left; (Euler) rebuilt from r and q. */
+        Trajectory trajectoryAt(const double *x) const;
+        /** \brief Whether some free variable of \a x is on the Scope's box (within 1e-6 of its size): if
+            not, the box did not restrict it. */
+        bool onBox(const double *x) const;
+        /** \brief The largest move of a free position or quaternion component of \a x from the start,
+            as a fraction of its box (0 without a box). */
+        double boxUse(const double *x) const;
+        /** \brief The multipliers from solution \a x's bound multipliers \a zLower, \a zUpper and row
+            multipliers \a lambda. */
+        Duals multipliers(const double *zLower, const double *zUpper, const double *lambda) const;
+        /** \brief Whether \a duals are multipliers of a program of this layout (same spacecraft, cost
+            and model rows). */
+        bool fits(const Duals &duals) const;
+        /** \brief Writes \a duals into a solver's arrays (the path rows they lack at 0); false, and
+            nothing written, if they do not fit this program (other spacecraft, or the other cost). */
+        bool writeMultipliers(const Duals &duals, double *zLower, double *zUpper, double *lambda) const;
 
       private:
         /** Force and torque of step k of one spacecraft with their derivatives. */
@@ -157,12 +178,6 @@ namespace ompl_formation
         {
             std::vector<std::size_t> vars;
             std::vector<std::size_t> slots;
-        };
-
-        /** One Jacobian entry, in the order eval_jac_g emits them. */
-        struct Entry
-        {
-            Ipopt::Index row, col;
         };
 
         /** Variable c of the s-th free spacecraft at point k. */
@@ -191,14 +206,14 @@ namespace ompl_formation
         Eigen::Vector3d position(const double *x, unsigned int k, unsigned int i) const
         {
             if (slot_[i] < 0)
-                return solution_.at(k, i).position;
+                return start_.at(k, i).position;
             return Eigen::Map<const Eigen::Vector3d>(x + var(k, static_cast<unsigned int>(slot_[i]), 0));
         }
         /** Quaternion (x y z w) of spacecraft i (free or not) at point k. */
         Eigen::Vector4d quaternion(const double *x, unsigned int k, unsigned int i) const
         {
             if (slot_[i] < 0)
-                return solution_.at(k, i).attitude.coeffs();
+                return start_.at(k, i).attitude.coeffs();
             return Eigen::Map<const Eigen::Vector4d>(x + var(k, static_cast<unsigned int>(slot_[i]), 3));
         }
         /** The free spacecraft among those of \a constraint. */
@@ -232,21 +247,18 @@ namespace ompl_formation
             (or the cached one when its rate and torque are those of the cache). */
         HeldInputDynamics::Rotation rotation(const double *x, unsigned int k, unsigned int s) const;
         /** ZohDynamics: the model rows' parts of the problem (see the class doc). */
-        void buildZohStructure(Ipopt::Index &row);
+        void buildZohStructure(int &row);
         void zohRows(const double *x, double *g, std::size_t &row) const;
         /** ZohDynamics: the terminal rows of the s-th free spacecraft, vec(conj(goal) * q(K)) = these rows
             times q(K). */
         Eigen::Matrix<double, 3, 4> goalRows(unsigned int s) const;
         void zohJacobian(const double *x, double *values, std::size_t &e) const;
         void zohHessian(const double *x, double objFactor, const double *lambda, double *values);
-        /** Writes warm_'s multipliers into Ipopt's arrays; false if there are none. */
-        bool warmStart(double *z_L, double *z_U, double *lambda) const;
 
         const Trajectory &initial_;
         const std::vector<FormationConstraintPtr> &constraints_;
         Eigen::Vector3d lower_, upper_;
         CostType cost_;
-        SmootherProgress progress_;
         std::vector<unsigned int> free_;
         std::vector<PathRow> rows_;
         /** Per spacecraft: its position in free_, or -1 if it is fixed. */
@@ -278,12 +290,9 @@ namespace ompl_formation
         /** ZohDynamics: per (k < K, s) the rotation of the cached point, with derivatives. */
         std::vector<HeldInputDynamics::Rotation> rotations_;
         std::vector<GradientEntry> scratch_;
-        Trajectory solution_;
-        Duals warm_, duals_;
-        Ipopt::SolverReturn status_{Ipopt::UNASSIGNED};
-        int iterations_{0};
+        /** The initial trajectory with the fixed spacecraft's states (and, Euler, rest at the start). */
+        Trajectory start_;
         double positionBox_, quaternionBox_;
-        bool boxActive_{false};
     };
 }  // namespace ompl_formation
 
