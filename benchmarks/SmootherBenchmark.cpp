@@ -242,7 +242,9 @@ namespace
             start.rebuild();
             IpoptSmoother smoother(setup);
             smoother.setCostType(cost);
-            smoother.setRetainHeap(retainHeap);
+            IpoptSmoother::SolverOptions solver = smoother.getSolverOptions();
+            solver.retainHeap = retainHeap;
+            smoother.setSolverOptions(solver);
             SmoothingResult r = smoother.smooth(start);
             seconds += r.smoothingTimeS;
             if (r.feasible && r.fallback.empty())
@@ -311,8 +313,10 @@ namespace
                     {
                         IpoptSmoother smoother(setup);
                         smoother.setCostType(CostType::Quadratic);
-                        smoother.setTimeLimit(60.0);
-                        smoother.setRetainHeap(!o.unretainedHeap);
+                        IpoptSmoother::SolverOptions solver = smoother.getSolverOptions();
+                        solver.timeLimit = 60.0;
+                        solver.retainHeap = !o.unretainedHeap;
+                        smoother.setSolverOptions(solver);
                         const SmoothingResult r =
                             smoother.smooth(tp.compute(fromPlan ? plans[run] : straight));
                         // Success: the optimizer's own trajectory passes the 10x check (no fallback).
@@ -397,16 +401,19 @@ int main(int argc, char **argv)
                         {
                             IpoptSmoother smoother(setup);
                             smoother.setCostType(cost);
-                            smoother.setHessianApproximation(
-                                exact ? IpoptSmoother::HessianApproximation::CentralDifferences
-                                      : IpoptSmoother::HessianApproximation::LimitedMemory);
+                            IpoptSmoother::SolverOptions solver = smoother.getSolverOptions();
+                            solver.hessian = exact ? IpoptSmoother::HessianApproximation::CentralDifferences
+                                                   : IpoptSmoother::HessianApproximation::LimitedMemory;
+                            solver.warmStarts = !o.cold;
+                            solver.retainHeap = !o.unretainedHeap;
+                            smoother.setSolverOptions(solver);
+                            IpoptSmoother::RoundOptions rounds = smoother.getRoundOptions();
                             if (o.trustRegion > 0.0)
-                                smoother.setTrustRegion(o.trustRegion);
+                                rounds.trustRegion = o.trustRegion;
                             if (o.attitudeTrustRegion > 0.0)
-                                smoother.setAttitudeTrustRegion(o.attitudeTrustRegion);
-                            smoother.setBoxedRounds(!o.lazyRows);
-                            smoother.setWarmStarts(!o.cold);
-                            smoother.setRetainHeap(!o.unretainedHeap);
+                                rounds.attitudeTrustRegion = o.attitudeTrustRegion;
+                            rounds.boxed = !o.lazyRows;
+                            smoother.setRoundOptions(rounds);
                             if (method == "sweep")
                                 smoother.setDecomposition(IpoptSmoother::Decomposition::PerSpacecraft);
                             else if (method == "joint")

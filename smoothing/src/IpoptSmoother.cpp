@@ -59,64 +59,80 @@ namespace ompl_formation
             { progress(base + iteration, cost, infeasibility); };
         }
 
-        void requirePositive(double value, const char *what)
+        /** \throws std::invalid_argument naming \a field of \a options unless \a ok. */
+        void require(bool ok, const char *options, const char *field, const char *expected)
         {
-            if (!(value > 0.0))
-                throw std::invalid_argument(std::string("IpoptSmoother: ") + what + " must be positive");
+            if (!ok)
+                throw std::invalid_argument(std::string("IpoptSmoother: ") + options + "::" + field +
+                                            " must be " + expected);
         }
     }  // namespace
 
     IpoptSmoother::IpoptSmoother(const FormationSetup &setup) : Smoother(setup) {}
 
-    void IpoptSmoother::setMaxIterations(int iterations)
+    void IpoptSmoother::SolverOptions::validate() const
     {
-        requirePositive(iterations, "the iteration limit");
-        maxIterations_ = iterations;
+        require(maxIterations > 0, "SolverOptions", "maxIterations", "positive");
+        require(tolerance > 0.0, "SolverOptions", "tolerance", "positive");
+        require(acceptableIterations > 0, "SolverOptions", "acceptableIterations", "positive");
+        require(timeLimit > 0.0, "SolverOptions", "timeLimit", "positive");
+        require(printLevel >= 0 && printLevel <= 12, "SolverOptions", "printLevel", "in 0..12");
+        require(hessianHistory > 0, "SolverOptions", "hessianHistory", "positive");
+        require(mumpsPivotOrder >= -1 && mumpsPivotOrder <= 7, "SolverOptions", "mumpsPivotOrder",
+                "in -1..7");
+        require(mumpsMemPercent >= 0, "SolverOptions", "mumpsMemPercent", ">= 0");
     }
 
-    void IpoptSmoother::setTolerance(double tolerance)
+    void IpoptSmoother::RoundOptions::validate() const
     {
-        requirePositive(tolerance, "the tolerance");
-        tolerance_ = tolerance;
+        require(trustRegion > 0.0, "RoundOptions", "trustRegion", "positive (infinity: no rounds)");
+        require(attitudeTrustRegion > 0.0, "RoundOptions", "attitudeTrustRegion", "positive");
+        require(maxRounds > 0, "RoundOptions", "maxRounds", "positive");
     }
 
-    void IpoptSmoother::setAcceptableIterations(int iterations)
+    void IpoptSmoother::SweepOptions::validate() const
     {
-        requirePositive(iterations, "the number of acceptable iterations");
-        acceptableIterations_ = iterations;
+        require(maxSweeps > 0, "SweepOptions", "maxSweeps", "positive");
+        require(tolerance >= 0.0, "SweepOptions", "tolerance", ">= 0");
     }
 
-    void IpoptSmoother::setTimeLimit(double seconds)
+    void IpoptSmoother::AutomaticOptions::validate() const
     {
-        requirePositive(seconds, "the time limit");
-        timeLimit_ = seconds;
+        require(lazyTrustRegion > 0.0, "AutomaticOptions", "lazyTrustRegion", "positive");
     }
 
-    void IpoptSmoother::setPrintLevel(int level)
+    unsigned int IpoptSmoother::AutomaticOptions::jointLimitFor(Scenario::Dynamics dynamics) const
     {
-        if (level < 0 || level > 12)
-            throw std::invalid_argument("IpoptSmoother: the print level must be in 0..12");
-        printLevel_ = level;
+        return jointLimit > 0 ? jointLimit : dynamics == Scenario::Dynamics::Zoh ? 8 : 16;
     }
 
-    void IpoptSmoother::setHessianHistory(int history)
+    unsigned int IpoptSmoother::AutomaticOptions::sweepRowLimitFor(Scenario::Dynamics dynamics) const
     {
-        requirePositive(history, "the Hessian history");
-        history_ = history;
+        return sweepRowLimit > 0 ? sweepRowLimit : dynamics == Scenario::Dynamics::Zoh ? 16 : 0;
     }
 
-    void IpoptSmoother::setMumpsPivotOrder(int order)
+    void IpoptSmoother::setSolverOptions(const SolverOptions &options)
     {
-        if (order < -1 || order > 7)
-            throw std::invalid_argument("IpoptSmoother: the MUMPS pivot order must be in -1..7");
-        mumpsPivotOrder_ = order;
+        options.validate();
+        solver_ = options;
     }
 
-    void IpoptSmoother::setMumpsMemPercent(int percent)
+    void IpoptSmoother::setRoundOptions(const RoundOptions &options)
     {
-        if (percent < 0)
-            throw std::invalid_argument("IpoptSmoother: the MUMPS memory percentage must be >= 0");
-        mumpsMemPercent_ = percent;
+        options.validate();
+        rounds_ = options;
+    }
+
+    void IpoptSmoother::setSweepOptions(const SweepOptions &options)
+    {
+        options.validate();
+        sweeps_ = options;
+    }
+
+    void IpoptSmoother::setAutomaticOptions(const AutomaticOptions &options)
+    {
+        options.validate();
+        automatic_ = options;
     }
 
     void IpoptSmoother::setStringOption(const std::string &name, const std::string &value)
@@ -134,49 +150,13 @@ namespace ompl_formation
         numericOptions_.emplace_back(name, value);
     }
 
-    void IpoptSmoother::setMaxSweeps(int sweeps)
-    {
-        requirePositive(sweeps, "the sweep limit");
-        maxSweeps_ = sweeps;
-    }
-
-    void IpoptSmoother::setTrustRegion(double length)
-    {
-        requirePositive(length, "the trust region");
-        trustRegion_ = length;
-    }
-
-    void IpoptSmoother::setAttitudeTrustRegion(double component)
-    {
-        requirePositive(component, "the attitude trust region");
-        attitudeTrustRegion_ = component;
-    }
-
-    void IpoptSmoother::setMaxRounds(int rounds)
-    {
-        requirePositive(rounds, "the round limit");
-        maxRounds_ = rounds;
-    }
-
     IpoptSmoother::Decomposition IpoptSmoother::decompositionFor(unsigned int numSpacecraft,
                                                                  Scenario::Dynamics dynamics) const
     {
         if (decomposition_ != Decomposition::Automatic)
             return decomposition_;
-        return numSpacecraft <= getJointLimit(dynamics) ? Decomposition::Joint : Decomposition::PerSpacecraft;
-    }
-
-    void IpoptSmoother::setLazyTrustRegion(double length)
-    {
-        requirePositive(length, "the lazy trust region");
-        lazyTrustRegion_ = length;
-    }
-
-    void IpoptSmoother::setSweepTolerance(double tolerance)
-    {
-        if (!(tolerance >= 0.0))
-            throw std::invalid_argument("IpoptSmoother: the sweep tolerance must be >= 0");
-        sweepTolerance_ = tolerance;
+        return numSpacecraft <= automatic_.jointLimitFor(dynamics) ? Decomposition::Joint
+                                                                   : Decomposition::PerSpacecraft;
     }
 
     /** The Ipopt application of one optimize() call, its clock, and how the NLPs it solves are built. */
@@ -249,29 +229,30 @@ namespace ompl_formation
 
     Smoother::Candidate IpoptSmoother::optimize(const Trajectory &initial)
     {
-        if (retainHeap_)
+        if (solver_.retainHeap)
             retainFreedHeap();
         Session session{IpoptSession("IpoptSmoother"),
                         std::chrono::steady_clock::now(),
-                        timeLimit_,
+                        solver_.timeLimit,
                         constraints(),
                         lowerBound(),
                         upperBound(),
                         getCostType(),
-                        warmStarts_};
+                        solver_.warmStarts};
         IpoptSession &ipopt = session.ipopt;
-        ipopt.set("print_level", printLevel_);
+        ipopt.set("print_level", solver_.printLevel);
         ipopt.set(
             "hessian_approximation",
-            std::string(hessian_ == HessianApproximation::CentralDifferences ? "exact" : "limited-memory"));
-        ipopt.set("limited_memory_max_history", history_);
-        ipopt.set("max_iter", maxIterations_);
-        ipopt.set("tol", tolerance_);
-        ipopt.set("acceptable_iter", acceptableIterations_);
+            std::string(solver_.hessian == HessianApproximation::CentralDifferences ? "exact"
+                                                                                    : "limited-memory"));
+        ipopt.set("limited_memory_max_history", solver_.hessianHistory);
+        ipopt.set("max_iter", solver_.maxIterations);
+        ipopt.set("tol", solver_.tolerance);
+        ipopt.set("acceptable_iter", solver_.acceptableIterations);
         ipopt.set("mu_strategy", std::string("adaptive"));
         const bool zoh = initial.model().type() == Scenario::Dynamics::Zoh;
-        ipopt.set("mumps_pivot_order", mumpsPivotOrder_ >= 0 ? mumpsPivotOrder_ : zoh ? 5 : 0);
-        ipopt.set("mumps_mem_percent", mumpsMemPercent_);
+        ipopt.set("mumps_pivot_order", solver_.mumpsPivotOrder >= 0 ? solver_.mumpsPivotOrder : zoh ? 5 : 0);
+        ipopt.set("mumps_mem_percent", solver_.mumpsMemPercent);
         for (const auto &[name, value] : stringOptions_)
             ipopt.set(name, value);
         for (const auto &[name, value] : integerOptions_)
@@ -283,15 +264,16 @@ namespace ompl_formation
         const unsigned int numSpacecraft = initial.numSpacecraft();
         std::vector<unsigned int> everyone(numSpacecraft);
         std::iota(everyone.begin(), everyone.end(), 0u);
-        double region = trustRegion_;
-        bool boxed = boxedRounds_;
-        // Automatic: lazy rows above the screening limit, except for sweeps up to getSweepRowLimit().
+        double region = rounds_.trustRegion;
+        bool boxed = rounds_.boxed;
+        // Automatic: lazy rows above the screening limit, except for sweeps up to the sweep row limit.
         const Scenario::Dynamics model = initial.model().type();
         const bool everyRowSweeps = decompositionFor(numSpacecraft, model) == Decomposition::PerSpacecraft &&
-                                    numSpacecraft <= getSweepRowLimit(model);
-        if (decomposition_ == Decomposition::Automatic && numSpacecraft > screeningLimit_ && !everyRowSweeps)
+                                    numSpacecraft <= automatic_.sweepRowLimitFor(model);
+        if (decomposition_ == Decomposition::Automatic && numSpacecraft > automatic_.screeningLimit &&
+            !everyRowSweeps)
         {
-            region = lazyTrustRegion_;
+            region = automatic_.lazyTrustRegion;
             boxed = false;
         }
         if (decompositionFor(numSpacecraft, initial.model().type()) == Decomposition::PerSpacecraft)
@@ -313,7 +295,7 @@ namespace ompl_formation
     {
         Candidate current{from, "", 0, SmoothingOutcome::IterationLimit};
         int count = 0;
-        while (count < maxRounds_ && !session.expired())
+        while (count < rounds_.maxRounds && !session.expired())
         {
             ++count;
             Candidate round = solveRound(current, count);
@@ -351,8 +333,8 @@ namespace ompl_formation
             {
                 return session.solve(
                     current.trajectory,
-                    SmoothingProgram::Scope::screened(current.trajectory, constraints(), free, trustRegion_,
-                                                      attitudeTrustRegion_, 0.0),
+                    SmoothingProgram::Scope::screened(current.trajectory, constraints(), free,
+                                                      rounds_.trustRegion, rounds_.attitudeTrustRegion, 0.0),
                     offset(getProgressCallback(), current.iterations));
             },
             [&](const Trajectory &) { return !session.boxActive; });
@@ -372,7 +354,7 @@ namespace ompl_formation
             [&](const Candidate &current, int round)
             {
                 SmoothingProgram::Scope scope = SmoothingProgram::Scope::screened(
-                    current.trajectory, constraints(), free, region, attitudeTrustRegion_, 0.0);
+                    current.trajectory, constraints(), free, region, rounds_.attitudeTrustRegion, 0.0);
                 scope.positionBox = scope.quaternionBox = std::numeric_limits<double>::infinity();
                 std::vector<SmoothingProgram::PathRow> merged;
                 std::set_union(kept.begin(), kept.end(), scope.rows.begin(), scope.rows.end(),
@@ -425,14 +407,14 @@ namespace ompl_formation
         double cost = SmoothingCost::evaluate(initial, getCostType());
         int sweepCount = 0, solved = 0;
         bool timedOut = false;
-        while (sweepCount < maxSweeps_ && !current.converged() && !timedOut)
+        while (sweepCount < sweeps_.maxSweeps && !current.converged() && !timedOut)
         {
             const double before = cost;
             ++sweepCount;
             for (unsigned int i = 0; i < numSpacecraft && !timedOut; ++i)
             {
                 LazyState &state = states[i];
-                if (!warmStarts_)
+                if (!solver_.warmStarts)
                     state.kept.clear();  // cold: no rows carried over either
                 Candidate move = std::isfinite(region)
                                      ? lazyRounds(session, current.trajectory, {i}, region, nullptr, state)
@@ -454,9 +436,10 @@ namespace ompl_formation
                     getProgressCallback()(solved, cost, 0.0);
                 ++solved;
             }
-            current.outcome = timedOut                                    ? SmoothingOutcome::TimeLimit
-                              : before - cost <= sweepTolerance_ * before ? SmoothingOutcome::Converged
-                                                                          : SmoothingOutcome::IterationLimit;
+            current.outcome = timedOut ? SmoothingOutcome::TimeLimit
+                              : before - cost <= sweeps_.tolerance * before
+                                  ? SmoothingOutcome::Converged
+                                  : SmoothingOutcome::IterationLimit;
         }
         current.status = "ipopt: " + std::to_string(sweepCount) + " sweeps of " +
                          std::to_string(numSpacecraft) + " spacecraft" +

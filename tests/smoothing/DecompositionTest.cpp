@@ -58,6 +58,22 @@ namespace
         CHECK(r.costAfter < r.costBefore);
         CHECK(r.costAfter >= r.costLowerBound * (1.0 - 1e-6));
     }
+
+    /** Changes \a s's options of one strategy by \a change (get, change, set). */
+    template <typename Change>
+    void changeRounds(IpoptSmoother &s, Change change)
+    {
+        IpoptSmoother::RoundOptions o = s.getRoundOptions();
+        change(o);
+        s.setRoundOptions(o);
+    }
+    template <typename Change>
+    void changeAutomatic(IpoptSmoother &s, Change change)
+    {
+        IpoptSmoother::AutomaticOptions o = s.getAutomaticOptions();
+        change(o);
+        s.setAutomaticOptions(o);
+    }
 }  // namespace
 
 TEST_CASE(
@@ -83,15 +99,17 @@ TEST_CASE(
 
         // Rounds end where the box is inactive: a KKT point of the joint NLP, though not necessarily the
         // one joint solve's (on coupled_maneuver the rounds find a cheaper one, 3.27 against 3.41).
-        const SmoothingResult rounds =
-            smooth(setup, initial, [](IpoptSmoother &s) { s.setTrustRegion(1.0); });
+        const SmoothingResult rounds = smooth(
+            setup, initial, [](IpoptSmoother &s) { changeRounds(s, [](auto &o) { o.trustRegion = 1.0; }); });
         checkSound(rounds);
         CHECK(rounds.outcome == SmoothingOutcome::Converged);
         CHECK(rounds.costAfter <= joint.costAfter * (1.0 + 1e-3));
 
         // Automatic above the screening limit: joint rounds of lazily added rows, no box. They end at a
         // KKT point of the whole NLP (no left-out row violated), here the one joint solve's.
-        const SmoothingResult lazy = smooth(setup, initial, [](IpoptSmoother &s) { s.setScreeningLimit(1); });
+        const SmoothingResult lazy =
+            smooth(setup, initial,
+                   [](IpoptSmoother &s) { changeAutomatic(s, [](auto &o) { o.screeningLimit = 1; }); });
         checkSound(lazy);
         CHECK(lazy.status.find("round") != std::string::npos);
         CHECK(lazy.costAfter <= joint.costAfter * (1.0 + 1e-3));
@@ -104,10 +122,17 @@ TEST_CASE(
             return smooth(setup, initial,
                           [warm](IpoptSmoother &s)
                           {
-                              s.setScreeningLimit(1);
-                              s.setJointLimit(1);
-                              s.setSweepRowLimit(1);  // zoh keeps every row up to 16 by default
-                              s.setWarmStarts(warm);
+                              changeAutomatic(s,
+                                              [](auto &o)
+                                              {
+                                                  o.screeningLimit = 1;
+                                                  o.jointLimit = 1;
+                                                  o.sweepRowLimit =
+                                                      1;  // zoh keeps every row up to 16 by default
+                                              });
+                              IpoptSmoother::SolverOptions solver = s.getSolverOptions();
+                              solver.warmStarts = warm;
+                              s.setSolverOptions(solver);
                           });
         };
         const SmoothingResult lazySweeps = automaticSweeps(true);
@@ -139,8 +164,12 @@ TEST_CASE(
     const SmoothingResult r = smooth(setup, initial,
                                      [](IpoptSmoother &s)
                                      {
-                                         s.setTrustRegion(box);
-                                         s.setMaxRounds(1);
+                                         changeRounds(s,
+                                                      [](auto &o)
+                                                      {
+                                                          o.trustRegion = box;
+                                                          o.maxRounds = 1;
+                                                      });
                                      });
     INFO(r.status << ": " << r.fallback);
     CHECK(r.feasible);
@@ -163,19 +192,20 @@ TEST_CASE("Automatic decomposition: joint up to the joint limit (16), per spacec
     IpoptSmoother smoother(setup);
     using D = IpoptSmoother::Decomposition;
     CHECK(smoother.getDecomposition() == D::Automatic);
-    CHECK(smoother.getScreeningLimit() == 8);
+    CHECK(smoother.getAutomaticOptions().screeningLimit == 8);
     // The model's joint limit: 16 under Euler, 8 under zoh (its joint NLP is the slower one).
     const auto euler = Scenario::Dynamics::Euler;
-    CHECK(smoother.getJointLimit(euler) == 16);
-    CHECK(smoother.getJointLimit() == 8);
+    const auto zoh = Scenario::Dynamics::Zoh;
+    CHECK(smoother.getAutomaticOptions().jointLimitFor(euler) == 16);
+    CHECK(smoother.getAutomaticOptions().jointLimitFor(zoh) == 8);
     CHECK(smoother.decompositionFor(8, euler) == D::Joint);
     CHECK(smoother.decompositionFor(16, euler) == D::Joint);
     CHECK(smoother.decompositionFor(17, euler) == D::PerSpacecraft);
     CHECK(smoother.decompositionFor(8) == D::Joint);
     CHECK(smoother.decompositionFor(9) == D::PerSpacecraft);
-    CHECK(smoother.getSweepRowLimit() == 16);
-    CHECK(smoother.getSweepRowLimit(euler) == 0);
-    smoother.setJointLimit(2);
+    CHECK(smoother.getAutomaticOptions().sweepRowLimitFor(zoh) == 16);
+    CHECK(smoother.getAutomaticOptions().sweepRowLimitFor(euler) == 0);
+    changeAutomatic(smoother, [](auto &o) { o.jointLimit = 2; });
     CHECK(smoother.decompositionFor(3) == D::PerSpacecraft);
     smoother.setDecomposition(D::Joint);
     CHECK(smoother.decompositionFor(64) == D::Joint);

@@ -47,13 +47,17 @@ namespace
                               : smoothing_test::planned(setup, 10.0);
         IpoptSmoother smoother(setup);
         smoother.setCostType(cost);
-        smoother.setMaxIterations(1);
+        IpoptSmoother::SolverOptions solver;
+        solver.maxIterations = 1;
+        smoother.setSolverOptions(solver);
         smoother.setDecomposition(decomposition);
-        smoother.setMaxSweeps(1);
+        smoother.setSweepOptions({1, IpoptSmoother::SweepOptions().tolerance});
         if (std::isfinite(trustRegion))
         {
-            smoother.setTrustRegion(trustRegion);
-            smoother.setMaxRounds(1);
+            IpoptSmoother::RoundOptions rounds;
+            rounds.trustRegion = trustRegion;
+            rounds.maxRounds = 1;
+            smoother.setRoundOptions(rounds);
         }
         smoother.setMarginRetries(0);
         smoother.setStringOption("derivative_test", test);

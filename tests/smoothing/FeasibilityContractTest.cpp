@@ -66,7 +66,9 @@ TEST_CASE("Every formation scenario: smoothing keeps it feasible at 10x and neve
         const auto path = smoothing_test::planned(setup, 10.0);
         REQUIRE(path.getStateCount() >= 2);
         IpoptSmoother ipopt(setup);
-        ipopt.setTimeLimit(30.0);
+        IpoptSmoother::SolverOptions solver;
+        solver.timeLimit = 30.0;
+        ipopt.setSolverOptions(solver);
         const SmoothingResult r = ipopt.smooth(discretize(setup, path, CostType::L1));
         CHECK(r.verification.maxBoundaryError < 1e-9);
         checkContract(r);
@@ -108,7 +110,9 @@ TEST_CASE("Fallback: Ipopt forced to fail returns the input and says so", "[smoo
     // One iteration: Ipopt stops unconverged. Its iterate is returned only if it passes the check and
     // costs no more, and the result says the optimizer did not converge; otherwise the input is returned.
     IpoptSmoother stopped(setup);
-    stopped.setMaxIterations(1);
+    IpoptSmoother::SolverOptions oneIteration;
+    oneIteration.maxIterations = 1;
+    stopped.setSolverOptions(oneIteration);
     stopped.setMarginRetries(0);
     const SmoothingResult b = stopped.smooth(initial);
     CHECK(b.outcome == SmoothingOutcome::IterationLimit);

@@ -137,9 +137,32 @@ TEST_CASE("Progress callback and options", "[smoothing]")
     CHECK(calls == r.iterations + 1);  // iteration 0 is the start
     CHECK(lastIteration == r.iterations);
     CHECK(finite);
-    CHECK_THROWS_AS(smoother.setMaxIterations(0), std::invalid_argument);
-    CHECK_THROWS_AS(smoother.setPrintLevel(13), std::invalid_argument);
-    CHECK_THROWS_AS(smoother.setAcceptableIterations(0), std::invalid_argument);
+    // Out-of-range options are refused, naming the field; the smoother keeps its options.
+    const auto refused = [&](auto change, const std::string &field)
+    {
+        IpoptSmoother::SolverOptions options;
+        change(options);
+        try
+        {
+            smoother.setSolverOptions(options);
+            return false;
+        }
+        catch (const std::invalid_argument &e)
+        {
+            return std::string(e.what()).find("SolverOptions::" + field) != std::string::npos;
+        }
+    };
+    CHECK(refused([](auto &o) { o.maxIterations = 0; }, "maxIterations"));
+    CHECK(refused([](auto &o) { o.printLevel = 13; }, "printLevel"));
+    CHECK(refused([](auto &o) { o.acceptableIterations = 0; }, "acceptableIterations"));
+    CHECK(refused([](auto &o) { o.mumpsPivotOrder = 8; }, "mumpsPivotOrder"));
+    CHECK(smoother.getSolverOptions().maxIterations == 3000);
+    IpoptSmoother::RoundOptions rounds;
+    rounds.trustRegion = -1.0;
+    CHECK_THROWS_AS(smoother.setRoundOptions(rounds), std::invalid_argument);
+    IpoptSmoother::SweepOptions sweeps;
+    sweeps.maxSweeps = 0;
+    CHECK_THROWS_AS(smoother.setSweepOptions(sweeps), std::invalid_argument);
     CHECK_THROWS_AS(
         smoother.smooth(Trajectory(10, 1.0, {Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()},
                                    DynamicsModel::create(Scenario::Dynamics::Euler))),

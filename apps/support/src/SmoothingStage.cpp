@@ -95,7 +95,9 @@ namespace ompl_formation::apps
             else
             {
                 auto ipopt = std::make_unique<IpoptSmoother>(setup);
-                ipopt->setRetainHeap(true);  // the program owns its process (IpoptSmoother::setRetainHeap())
+                IpoptSmoother::SolverOptions solver = ipopt->getSolverOptions();
+                solver.retainHeap = true;  // the program owns its process (SolverOptions::retainHeap)
+                ipopt->setSolverOptions(solver);
                 smoother = std::move(ipopt);
             }
             chooseDecomposition(*smoother, decomposition_, initial);
