@@ -28,6 +28,7 @@ add_library(ompl_formation::ompl_formation ALIAS ompl_formation)
 target_link_libraries(ompl_formation INTERFACE
   ompl_formation::common ompl_formation::spaces ompl_formation::planners
   ompl_formation::smoothing ompl_formation::ocp)
+formation_write_module_graph(${PROJECT_BINARY_DIR}/module_dependencies.txt)
 
 add_subdirectory(apps)
 add_subdirectory(benchmarks)

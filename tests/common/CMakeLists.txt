@@ -1,1 +1,3 @@
 formation_add_test(test_json_writer JsonWriterTest.cpp)
+formation_add_test(test_documented_keys DocumentedKeysTest.cpp)
+formation_add_test(test_architecture_doc ArchitectureDocTest.cpp)

@@ -89,6 +89,31 @@ TEST_CASE("metric and interpolation contract on random states", "[spaces]")
     }
 }
 
+TEST_CASE("interpolate may write into one of its inputs (OMPL's aliasing case)", "[spaces]")
+{
+    // OMPL's StateSpaceTest calls interpolate(s3, s2, 0.5, s3): the result must be the one computed
+    // into a separate state, whether it overwrites the start or the end.
+    ompl::RNG::setSeed(13);
+    auto space = makeSpace(3);
+    auto sampler = space->allocStateSampler();
+    ob::ScopedState<> from(space), to(space), expected(space), aliased(space);
+    for (int trial = 0; trial < 50; ++trial)
+    {
+        sampler->sampleUniform(from.get());
+        sampler->sampleUniform(to.get());
+        for (const double t : {0.0, 0.3, 0.5, 1.0})
+        {
+            space->interpolate(from.get(), to.get(), t, expected.get());
+            space->copyState(aliased.get(), from.get());
+            space->interpolate(aliased.get(), to.get(), t, aliased.get());
+            CHECK(space->distance(aliased.get(), expected.get()) == Approx(0.0).margin(1e-12));
+            space->copyState(aliased.get(), to.get());
+            space->interpolate(from.get(), aliased.get(), t, aliased.get());
+            CHECK(space->distance(aliased.get(), expected.get()) == Approx(0.0).margin(1e-12));
+        }
+    }
+}
+
 TEST_CASE("typed accessors and default projection", "[spaces]")
 {
     auto space = makeSpace(3);
