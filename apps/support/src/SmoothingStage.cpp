@@ -152,6 +152,7 @@ namespace ompl_formation::apps
             json.null("min_margin_fine")
                 .null("min_margin_certified")
                 .null("max_dynamics_residual")
+                .null("smoother_outcome")
                 .null("smoother_status");
             return;
         }
