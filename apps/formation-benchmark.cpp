@@ -8,23 +8,33 @@
 #include "benchmark/CampaignBenchmark.h"
 #include "benchmark/CampaignRanks.h"
 #include "benchmark/SolutionPathSaver.h"
-#include "ompl_formation/planners/CountingStateSampler.h"
-#include "ompl_formation/planners/PlannerRegistry.h"
 #include "ompl_formation/common/AtomicFile.h"
 #include "ompl_formation/common/JsonWriter.h"
-#include "ompl_formation/spaces/ProblemFile.h"
 #include "ompl_formation/common/ScenarioError.h"
+#include "ompl_formation/planners/CountingStateSampler.h"
+#include "ompl_formation/planners/PlannerRegistry.h"
+#include "ompl_formation/spaces/ProblemFile.h"
 #include "support/CommandLine.h"
 #include "support/ProgressLog.h"
 
+#include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/samplers/GaussianValidStateSampler.h>
+#include <ompl/base/samplers/MaximizeClearanceValidStateSampler.h>
+#include <ompl/base/samplers/ObstacleBasedValidStateSampler.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <boost/program_options.hpp>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
+#include <map>
+
+#include <unistd.h>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -87,13 +97,70 @@ namespace
             }
     }
 
-    std::string columnName(std::string s)
+    /** The planner's name in the log: "INSTANCE.name" if given, else OMPL's name, with "_INSTANCE" when
+        the instance is not named after its planner and "_2", "_3", ... for a key declared again. */
+    std::string logName(const apps::PlannerInstance &instance, const ob::PlannerPtr &planner)
     {
-        // Planner Arena turns parameters into SQL columns: keep them plain identifiers.
-        for (char &c : s)
-            if (!std::isalnum(static_cast<unsigned char>(c)))
-                c = '_';
-        return s;
+        if (!instance.logName.empty())
+            return instance.logName;
+        std::string name = planner->getName();
+        if (PlannerRegistry::standard().resolve(instance.name) != instance.type)
+            name += "_" + instance.name;
+        if (instance.copy > 1)
+            name += "_" + std::to_string(instance.copy);
+        return name;
+    }
+
+    /** Makes sure the log can be written where it goes, before any run. \throws ScenarioError */
+    void checkOutput(const apps::BenchmarkConfig &config, const std::string &logPath)
+    {
+        const auto fail = [&](const std::string &what)
+        { throw ScenarioError(config.file, config.outputLine, "benchmark.output", what); };
+        const fs::path log(logPath);
+        const fs::path dir = log.has_parent_path() ? log.parent_path() : fs::path(".");
+        std::error_code ec;
+        fs::create_directories(dir, ec);
+        if (ec || !fs::is_directory(dir))
+            fail("cannot create the log's directory '" + dir.string() + "'" +
+                 (ec ? ": " + ec.message() : ""));
+        if (fs::is_directory(log))
+            fail("the log '" + logPath + "' is an existing directory");
+        // A probe file, so that an unwritable directory fails now rather than after the campaign.
+        const fs::path probe = dir / (".formation-benchmark-probe." + std::to_string(::getpid()));
+        {
+            std::ofstream out(probe);
+            if (!(out << "probe\n") || !(out.flush()))
+                fail("cannot write in the log's directory '" + dir.string() + "'");
+        }
+        fs::remove(probe, ec);
+    }
+
+    /** The problem settings of \a instance on \a setup: its valid state sampler and objective. */
+    void applySettings(const apps::PlannerInstance &instance, ConstrainedSetup &setup,
+                       const ob::OptimizationObjectivePtr &defaultObjective)
+    {
+        const auto &si = setup.getSpaceInformation();
+        if (instance.sampler == "gaussian")
+            si->setValidStateSamplerAllocator([](const ob::SpaceInformation *s)
+                                              { return std::make_shared<ob::GaussianValidStateSampler>(s); });
+        else if (instance.sampler == "obstacle_based")
+            si->setValidStateSamplerAllocator(
+                [](const ob::SpaceInformation *s)
+                { return std::make_shared<ob::ObstacleBasedValidStateSampler>(s); });
+        else if (instance.sampler == "max_clearance")
+            si->setValidStateSamplerAllocator(
+                [](const ob::SpaceInformation *s)
+                { return std::make_shared<ob::MaximizeClearanceValidStateSampler>(s); });
+        else
+            si->clearValidStateSamplerAllocator();
+        ob::OptimizationObjectivePtr objective = defaultObjective;
+        if (instance.objective == "max_min_clearance")
+            objective = std::make_shared<ob::MaximizeMinClearanceObjective>(si);
+        else if (instance.threshold)
+            objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+        if (objective && instance.threshold)
+            objective->setCostThreshold(ob::Cost(*instance.threshold));
+        setup.getProblemDefinition()->setOptimizationObjective(objective);
     }
 
     /** Writes all finished runs to \a path whole (temp file, then rename). */
@@ -128,11 +195,19 @@ int main(int argc, char **argv)
         file = ProblemFile::load(config.scenario);
         setup = file->makeSetup();
         numSpacecraft = file->formation() ? static_cast<int>(file->formation()->spacecraft.size()) : 0;
+        std::map<std::string, int> names;
         for (const auto &instance : config.planners)
         {
             checkParams(config, instance, setup->getSpaceInformation());
             const auto probe =
                 PlannerRegistry::standard().allocate(instance.type, setup->getSpaceInformation());
+            // Runs are kept per log name: two instances under one name would be merged.
+            const std::string name = logName(instance, probe);
+            if (const auto [it, fresh] = names.emplace(name, instance.line); !fresh)
+                throw ScenarioError(config.file, instance.line, "planner." + instance.name,
+                                    "a second planner named '" + name + "' in the log (the first on line " +
+                                        std::to_string(it->second) + "); give it another with '" +
+                                        instance.name + ".name = NAME'");
             // The scenario's range and step fill in what the config leaves out, as in formation-plan.
             auto effective = instance.params;
             const auto defaults = file->plannerDefaults(probe->params());
@@ -162,13 +237,11 @@ int main(int argc, char **argv)
     const std::string partial = logPath + ".partial";
     try
     {
-        if (fs::path(logPath).has_parent_path())
-            fs::create_directories(fs::path(logPath).parent_path());
+        checkOutput(config, logPath);
     }
     catch (const std::exception &e)
     {
-        std::cerr << "formation-benchmark: cannot create the directory of '" << logPath << "': " << e.what()
-                  << "\n";
+        std::cerr << "formation-benchmark: " << e.what() << "\n";
         return 2;
     }
 
@@ -182,10 +255,15 @@ int main(int argc, char **argv)
     campaign.addExperimentParameter("num_dimensions", "INTEGER",
                                     std::to_string(setup->getStateSpace()->getDimension()));
     campaign.addExperimentParameter("num_ranks", "INTEGER", std::to_string(ranks.size()));
-    for (std::size_t k = 0; k < config.planners.size(); ++k)
-        for (const auto &p : params[k])
-            campaign.addExperimentParameter(columnName(config.planners[k].name + "_" + p.first), "STRING",
-                                            p.second);
+    // Planner parameters live in the planner configurations only, as OMPL's Benchmark writes them:
+    // experiment columns that differ between configs break Planner Arena's plots of merged logs.
+    const ob::OptimizationObjectivePtr defaultObjective =
+        setup->getProblemDefinition()->getOptimizationObjective();
+    // Without problem settings the space information is left exactly as set up.
+    const bool customSettings =
+        std::any_of(config.planners.begin(), config.planners.end(),
+                    [](const apps::PlannerInstance &p)
+                    { return p.sampler != "uniform" || p.objective != "length" || p.threshold; });
 
     // Stock RRT-family planners publish no iteration count; their uniform samples are one per iteration.
     const auto samples = CountingStateSampler::install(setup->getStateSpace());
@@ -228,10 +306,11 @@ int main(int argc, char **argv)
                 ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
                 ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(runSeed));
                 ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+                if (customSettings)
+                    applySettings(*current, *setup, defaultObjective);
                 const auto planner = PlannerRegistry::standard().allocate(
                     current->type, setup->getSpaceInformation(), params[k]);
-                if (current->name != current->type)
-                    planner->setName(planner->getName() + "_" + current->name);
+                planner->setName(logName(*current, planner));
                 const auto &run = campaign.runOnce(planner, request);
                 // The problem definition still holds this run's solution until the next run clears it.
                 const std::string pathFile = paths.save(planner, runSeed);
@@ -239,8 +318,12 @@ int main(int argc, char **argv)
                 std::ostringstream s;
                 s << who << "run " << campaign.numRuns() << "/" << total << " " << planner->getName()
                   << " seed " << runSeed << ": "
-                  << (run.at("solved BOOLEAN") == "1" ? "solved" : "not solved") << " in "
-                  << run.at("time REAL") << " s";
+                  << (run.at("solved BOOLEAN") != "1" ? "not solved"
+                      : run.count("approximate solution BOOLEAN") != 0 &&
+                              run.at("approximate solution BOOLEAN") == "1"
+                          ? "approximate solution"
+                          : "solved")
+                  << " in " << run.at("time REAL") << " s";
                 if (const auto it = run.find("iterations INTEGER"); it != run.end())
                     s << ", " << it->second << " iterations";
                 if (!pathFile.empty())

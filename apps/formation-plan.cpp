@@ -1,11 +1,11 @@
 // formation-plan: plans a reconfiguration maneuver of a scenario file with an OMPL geometric planner,
 // re-verifies the path with the certified motion validator and writes it with a summary.
 // Exit codes: 0 solved and verified, 1 not solved within the limit, 2 bad input.
+#include "ompl_formation/common/AtomicFile.h"
+#include "ompl_formation/common/JsonWriter.h"
 #include "ompl_formation/planners/CountingStateSampler.h"
 #include "ompl_formation/planners/PlannerRegistry.h"
-#include "ompl_formation/common/AtomicFile.h"
 #include "ompl_formation/spaces/FormationSetup.h"
-#include "ompl_formation/common/JsonWriter.h"
 #include "ompl_formation/spaces/ProblemFile.h"
 #include "support/CommandLine.h"
 #include "support/PathWriter.h"
@@ -67,7 +67,8 @@ namespace
         add("step", po::value<std::string>(), "Potential-Extend step limit on lengths (ConnectorRRT)");
         add("angular-step", po::value<std::string>(),
             "Potential-Extend step limit on angles, rad (ConnectorRRT)");
-        add("ka", po::value<std::string>(), "Potential-Extend weight of angles (ConnectorRRT)");
+        add("orientation-weight", po::value<std::string>(),
+            "Potential-Extend weight of angles (ConnectorRRT)");
         add("trials", po::value<std::string>(), "Random-Extend trials per step (ConnectorRRT)");
         add("radius", po::value<std::string>(), "Random-Extend neighbourhood radius (ConnectorRRT)");
         add("max-connector-steps", po::value<std::string>(), "Extend steps per Connect (ConnectorRRT)");
@@ -86,8 +87,8 @@ namespace
                                      "SCENARIO.yaml", o.scenario);
         if (const int code = line.parse(argc, argv, visible, vm); code >= 0)
             return code;
-        for (const char *name :
-             {"connector", "step", "angular-step", "ka", "trials", "radius", "max-connector-steps"})
+        for (const char *name : {"connector", "step", "angular-step", "orientation-weight", "trials",
+                                 "radius", "max-connector-steps"})
             if (vm.count(name))
             {
                 std::string param = name;

@@ -4,6 +4,7 @@ formation_add_module(planners
   src/CountingStateSampler.cpp
   src/DirectConnector.cpp
   src/LocalConnector.cpp
+  src/ParamRange.cpp
   src/PlannerRegistry.cpp
   src/PolytopeProjection.cpp
   src/PotentialConnector.cpp

@@ -41,6 +41,13 @@ namespace ompl_formation
         /** \brief See setMaxSteps(). */
         unsigned int getMaxSteps() const { return maxSteps_; }
 
+        /** \brief Whether the branch is traversed toward \a from (a goal tree of a directed planner):
+            each motion is then checked from the new state back to its predecessor, as RRTConnect
+            checks its goal tree (default false). */
+        void setReversed(bool reversed) { reversed_ = reversed; }
+        /** \brief See setReversed(). */
+        bool isReversed() const { return reversed_; }
+
         /** \brief Extend steps taken since construction (accepted or not). */
         unsigned long getStepCount() const { return steps_; }
 
@@ -54,10 +61,15 @@ namespace ompl_formation
         /** \brief Whether the motion \a a -> \a b is certified and \a b valid. */
         bool acceptable(const ompl::base::State *a, const ompl::base::State *b) const;
 
+        /** \brief Whether the motion from tree state \a a to new state \a b is certified in the
+            direction a path takes it (b -> a when reversed). */
+        bool certified(const ompl::base::State *a, const ompl::base::State *b) const;
+
         ompl::base::SpaceInformationPtr si_;
         ConstraintModelPtr model_;
         unsigned int maxSteps_{1000};
         unsigned long steps_{0};
+        bool reversed_{false};
     };
 
     /** \brief Shared pointer to a LocalConnector. */

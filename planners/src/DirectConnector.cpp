@@ -24,8 +24,11 @@ namespace ompl_formation
                 si_->copyState(next, target);
             else
                 si_->getStateSpace()->interpolate(current, target, range_ / d, next);
+            // Reversed (a goal tree), the whole motion is checked the way a path runs; only when it is
+            // blocked is the forward check needed, for the last valid configuration before the block.
             std::pair<ob::State *, double> lastValid(si_->allocState(), 0.0);
-            const bool free = si_->checkMotion(current, next, lastValid);  // checks next as well
+            const bool free =
+                reversed_ ? si_->checkMotion(next, current) : si_->checkMotion(current, next, lastValid);
             if (free)
             {
                 si_->freeState(lastValid.first);
@@ -35,9 +38,11 @@ namespace ompl_formation
                 current = next;
                 continue;
             }
+            if (reversed_ && si_->checkMotion(current, next, lastValid))
+                lastValid.second = 0.0;  // free only forward: keep nothing of it
             si_->freeState(next);
             // The seed's Connect keeps the last valid configuration of the blocked motion.
-            if (lastValid.second > 0.0)
+            if (lastValid.second > 0.0 && (!reversed_ || certified(current, lastValid.first)))
                 branch.push_back(lastValid.first);
             else
                 si_->freeState(lastValid.first);

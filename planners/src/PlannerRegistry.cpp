@@ -1,25 +1,48 @@
 #include "ompl_formation/planners/PlannerRegistry.h"
 
 #include "ompl_formation/planners/ConnectorRRT.h"
+#include "ompl_formation/planners/ParamRange.h"
 
+#include <ompl/geometric/planners/AnytimePathShortening.h>
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/est/ProjEST.h>
+#include <ompl/geometric/planners/fmt/BFMT.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
 #include <ompl/geometric/planners/pdst/PDST.h>
 #include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/LazyPRMstar.h>
 #include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/prm/SPARS.h>
+#include <ompl/geometric/planners/prm/SPARStwo.h>
+#include <ompl/geometric/planners/rlrt/BiRLRT.h>
+#include <ompl/geometric/planners/rlrt/RLRT.h>
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/LBTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyLBTRRT.h>
 #include <ompl/geometric/planners/rrt/LazyRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTXstatic.h>
+#include <ompl/geometric/planners/rrt/RRTsharp.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/SORRTstar.h>
 #include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/geometric/planners/sst/SST.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
 #include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <cctype>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -45,13 +68,22 @@ namespace ompl_formation
 
     PlannerRegistry::PlannerRegistry()
     {
+        // OMPL.app's config names first, then OMPL's own class names where they differ (aliases).
         add("connectorrrt", of<ConnectorRRT>());
         add("rrtconnect", of<og::RRTConnect>());
         add("rrt", of<og::RRT>());
         add("rrtstar", of<og::RRTstar>());
+        add("rrtsharp", of<og::RRTsharp>());
+        add("rrtxstatic", of<og::RRTXstatic>());
+        add("informedrrtstar", of<og::InformedRRTstar>());
+        add("sorrtstar", of<og::SORRTstar>());
         add("lazyrrt", of<og::LazyRRT>());
+        add("lbtrrt", of<og::LBTRRT>());
+        add("lazylbtrrt", of<og::LazyLBTRRT>());
         add("bitrrt", of<og::BiTRRT>());
         add("trrt", of<og::TRRT>());
+        add("rlrt", of<og::RLRT>());
+        add("birlrt", of<og::BiRLRT>());
         add("kpiece", of<og::KPIECE1>());
         add("bkpiece", of<og::BKPIECE1>());
         add("lbkpiece", of<og::LBKPIECE1>());
@@ -62,17 +94,55 @@ namespace ompl_formation
         add("sbl", of<og::SBL>());
         add("pdst", of<og::PDST>());
         add("prm", of<og::PRM>());
+        add("prmstar", of<og::PRMstar>());
         add("lazyprm", of<og::LazyPRM>());
+        add("lazyprmstar", of<og::LazyPRMstar>());
+        add("spars", of<og::SPARS>());
+        add("spars2", of<og::SPARStwo>());
+        add("fmt", of<og::FMT>());
+        add("bfmt", of<og::BFMT>());
+        add("bitstar", of<og::BITstar>());
+        add("abitstar", of<og::ABITstar>());
+        add("aitstar", of<og::AITstar>());
+        add("sst", of<og::SST>());
+        add("aps", of<og::AnytimePathShortening>());
+        alias("kpiece1", "kpiece");
+        alias("bkpiece1", "bkpiece");
+        alias("lbkpiece1", "lbkpiece");
+        alias("sparstwo", "spars2");
+        alias("anytimepathshortening", "aps");
+    }
+
+    std::string PlannerRegistry::key(const std::string &name)
+    {
+        std::string k = name;
+        std::transform(k.begin(), k.end(), k.begin(), [](unsigned char c) { return std::tolower(c); });
+        return k;
     }
 
     void PlannerRegistry::add(const std::string &name, Allocator allocator)
     {
-        allocators_[name] = std::move(allocator);
+        aliases_.erase(key(name));
+        allocators_[key(name)] = std::move(allocator);
+    }
+
+    void PlannerRegistry::alias(const std::string &name, const std::string &target)
+    {
+        if (!has(target))
+            throw ompl::Exception("PlannerRegistry: alias '" + name + "' of unknown planner '" + target +
+                                  "'");
+        aliases_[key(name)] = resolve(target);
+    }
+
+    std::string PlannerRegistry::resolve(const std::string &name) const
+    {
+        const auto it = aliases_.find(key(name));
+        return it == aliases_.end() ? key(name) : it->second;
     }
 
     bool PlannerRegistry::has(const std::string &name) const
     {
-        return allocators_.count(name) != 0;
+        return allocators_.count(resolve(name)) != 0;
     }
 
     std::vector<std::string> PlannerRegistry::names() const
@@ -86,9 +156,10 @@ namespace ompl_formation
     ob::PlannerPtr PlannerRegistry::allocate(const std::string &name, const ob::SpaceInformationPtr &si,
                                              const std::map<std::string, std::string> &params) const
     {
-        const auto it = allocators_.find(name);
+        const auto it = allocators_.find(resolve(name));
         if (it == allocators_.end())
-            throw ompl::Exception("unknown planner '" + name + "'; expected one of: " + joined(names()));
+            throw ompl::Exception("unknown planner '" + name + "'; expected one of: " + joined(names()) +
+                                  " (any case; also " + joined(aliasNames()) + ")");
         ob::PlannerPtr planner = it->second(si);
         for (const auto &p : params)
         {
@@ -99,11 +170,25 @@ namespace ompl_formation
                 throw ompl::Exception("planner '" + name + "' has no parameter '" + p.first +
                                       "'; expected one of: " + joined(known));
             }
+            // The declared range first: OMPL's own conversion wraps "-1", truncates "1e3" and reports
+            // "abc" without the parameter's name.
+            const std::string error =
+                ParamRange(planner->params()[p.first].getRangeSuggestion()).check(p.second);
+            if (!error.empty())
+                throw ompl::Exception("planner '" + name + "': parameter '" + p.first + "': " + error);
             if (!planner->params().setParam(p.first, p.second))
                 throw ompl::Exception("planner '" + name + "': invalid value '" + p.second +
                                       "' for parameter '" + p.first + "'");
         }
         return planner;
+    }
+
+    std::vector<std::string> PlannerRegistry::aliasNames() const
+    {
+        std::vector<std::string> n;
+        for (const auto &entry : aliases_)
+            n.push_back(entry.first);
+        return n;
     }
 
     const PlannerRegistry &PlannerRegistry::standard()

@@ -51,7 +51,7 @@ namespace ompl_formation
                       [](const auto &a, const auto &b) { return a.first < b.first; });
             ob::State *best = nullptr;
             for (auto &trial : trials)
-                if (best == nullptr && si_->checkMotion(current, trial.second))
+                if (best == nullptr && certified(current, trial.second))
                     best = std::exchange(trial.second, nullptr);
             for (auto &trial : trials)
                 if (trial.second != nullptr)
