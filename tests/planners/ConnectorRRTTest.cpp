@@ -1,13 +1,19 @@
 // ConnectorRRT solving real problems over several seeds, every path re-verified with the certified
 // motion validator; termination, determinism and the Benchmark-facing data.
 #include "ompl_formation/planners/ConnectorRRT.h"
+#include "ompl_formation/planners/ParamRange.h"
 #include "ompl_formation/planners/PotentialConnector.h"
 #include "ompl_formation/spaces/PlaneSetup.h"
 #include "ompl_formation/spaces/ProblemFile.h"
 
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <catch2/catch.hpp>
@@ -15,6 +21,7 @@
 #include <chrono>
 #include <filesystem>
 #include <map>
+#include <sstream>
 
 namespace ob = ompl::base;
 using namespace ompl_formation;
@@ -62,6 +69,69 @@ namespace
         }
         return out;
     }
+
+    /** Collects OMPL's log messages while alive (the previous handler is restored after). */
+    class CapturedLog : public ompl::msg::OutputHandler
+    {
+      public:
+        CapturedLog() : previous_(ompl::msg::getOutputHandler()), level_(ompl::msg::getLogLevel())
+        {
+            ompl::msg::useOutputHandler(this);
+            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        }
+        ~CapturedLog() override
+        {
+            ompl::msg::useOutputHandler(previous_);
+            ompl::msg::setLogLevel(level_);
+        }
+        void log(const std::string &text, ompl::msg::LogLevel, const char *, int) override
+        {
+            text_ += text + "\n";
+        }
+        const std::string &text() const { return text_; }
+
+      private:
+        ompl::msg::OutputHandler *previous_;
+        ompl::msg::LogLevel level_;
+        std::string text_;
+    };
+
+    /** A plane problem: start (0.1, 0.5), goal (0.9, 0.5), the given obstacles. */
+    PlaneScenario plane(std::vector<PlaneConstraintModel::Ellipse> ellipses)
+    {
+        PlaneScenario sc;
+        sc.name = "plane";
+        sc.start = {0.1, 0.5};
+        sc.goal = {0.9, 0.5};
+        sc.ellipses = std::move(ellipses);
+        return sc;
+    }
+
+    /** Motions allowed only with x not decreasing: a directed problem. */
+    class OneWayValidator : public ob::DiscreteMotionValidator
+    {
+      public:
+        using ob::DiscreteMotionValidator::DiscreteMotionValidator;
+        bool checkMotion(const ob::State *a, const ob::State *b) const override
+        {
+            return forward(a, b) && ob::DiscreteMotionValidator::checkMotion(a, b);
+        }
+        bool checkMotion(const ob::State *a, const ob::State *b,
+                         std::pair<ob::State *, double> &lastValid) const override
+        {
+            if (forward(a, b))
+                return ob::DiscreteMotionValidator::checkMotion(a, b, lastValid);
+            lastValid.second = 0.0;
+            return false;
+        }
+
+      private:
+        static bool forward(const ob::State *a, const ob::State *b)
+        {
+            return b->as<ob::RealVectorStateSpace::StateType>()->values[0] >=
+                   a->as<ob::RealVectorStateSpace::StateType>()->values[0];
+        }
+    };
 
     std::vector<std::string> allScenarios()
     {
@@ -138,7 +208,8 @@ TEST_CASE("a 0.1 s limit on a 16-spacecraft problem is honoured inside the conne
     const auto start = std::chrono::steady_clock::now();
     const ob::PlannerStatus status = setup->solve(0.1);
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    CHECK(status == ob::PlannerStatus::TIMEOUT);
+    // Out of time: nothing, or (as RRTConnect) the start tree's closest approach.
+    CHECK((status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::APPROXIMATE_SOLUTION));
     CHECK(elapsed < 0.5);
 }
 
@@ -209,4 +280,210 @@ TEST_CASE("Potential-Extend slides around a disc instead of stopping at it", "[c
     for (auto *s : branch)
         si->freeState(s);
     (void)reached;
+}
+
+TEST_CASE("an already-true termination condition returns TIMEOUT, as RRTConnect", "[connector][semantics]")
+{
+    auto setup = load("narrow_passage_2d");
+    auto planner = std::make_shared<ConnectorRRT>(setup->getSpaceInformation());
+    setup->setPlanner(planner);
+    setup->setup();
+    CHECK(setup->solve(ob::plannerAlwaysTerminatingCondition()) == ob::PlannerStatus::TIMEOUT);
+    CHECK(planner->getIterations() == 0);
+    CHECK_FALSE(setup->getProblemDefinition()->hasSolution());
+}
+
+TEST_CASE("out of time, the closest approach is an approximate solution with its difference",
+          "[connector][semantics]")
+{
+    // A wall from the bottom to the top at x = 0.8 (semi-axes 0.05 x 0.6) parts start and goal.
+    PlaneSetup setup(plane({{{0.8, 0.5}, {0.05, 0.6}}}));
+    auto planner = std::make_shared<ConnectorRRT>(setup.getSpaceInformation());
+    planner->setConnector("direct");
+    setup.setPlanner(planner);
+    setup.setup();
+    ompl::RNG::setSeed(3);
+    REQUIRE(setup.solve(0.3) == ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    const auto &pdef = setup.getProblemDefinition();
+    CHECK(pdef->hasApproximateSolution());
+    const auto &path = setup.getSolutionPath();
+    const auto si = setup.getSpaceInformation();
+    ob::ScopedState<> start(si), goal(si);
+    start = setup.getProblemDefinition()->getStartState(0);
+    goal[0] = 0.9;
+    goal[1] = 0.5;
+    CHECK(si->distance(path.getState(0), start.get()) == 0.0);
+    // The difference is the goal's distance from the path's end: across the wall, so at least the
+    // wall's inflated half width (1.02 * 0.05) plus the 0.1 from the wall's axis to the goal.
+    const double difference = pdef->getSolutionDifference();
+    CHECK(difference == Approx(si->distance(path.getState(path.getStateCount() - 1), goal.get())));
+    CHECK(difference >= 0.1 + 0.05 * 1.02 - 1e-9);
+    CHECK(difference < 0.8);  // closer than the start
+}
+
+TEST_CASE("a goal that cannot be sampled is logged as RRTConnect logs it", "[connector][semantics]")
+{
+    auto setup = load("narrow_passage_2d");
+    const auto si = setup->getSpaceInformation();
+    class Disc : public ob::GoalRegion
+    {
+      public:
+        using ob::GoalRegion::GoalRegion;
+        double distanceGoal(const ob::State *) const override { return 1.0; }
+    };
+    setup->setGoal(std::make_shared<Disc>(si));
+    auto planner = std::make_shared<ConnectorRRT>(si);
+    setup->setPlanner(planner);
+    setup->setup();
+    CapturedLog log;
+    CHECK(planner->solve(ob::timedPlannerTerminationCondition(1.0)) ==
+          ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
+    CHECK_THAT(log.text(), Catch::Matchers::Contains("ConnectorRRT: Unknown type of goal"));
+}
+
+TEST_CASE("goal-tree motions are checked the way the path runs; the joining edge is in the planner data",
+          "[connector][semantics]")
+{
+    // Only motions with x not decreasing are free: the start tree grows right, the goal tree (whose
+    // motions the path runs from the new state to the tree) left. Checked forward, the goal tree
+    // could only grow right, and a path through it would run right to left.
+    PlaneSetup setup(plane({}));
+    const auto si = setup.getSpaceInformation();
+    si->setMotionValidator(std::make_shared<OneWayValidator>(si));
+    auto planner = std::make_shared<ConnectorRRT>(si);
+    planner->setConnector("direct");
+    planner->setDirectStart(false);  // not solved by the first straight connection
+    planner->setRange(0.05);
+    setup.setPlanner(planner);
+    setup.setup();
+    ompl::RNG::setSeed(11);
+    REQUIRE(setup.solve(5.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    const auto &path = setup.getSolutionPath();
+    for (std::size_t k = 1; k < path.getStateCount(); ++k)
+        CHECK(si->checkMotion(path.getState(k - 1), path.getState(k)));
+    ob::PlannerData data(si);
+    planner->getPlannerData(data);
+    unsigned int goalTree = 0, joining = 0;
+    for (unsigned int v = 0; v < data.numVertices(); ++v)
+    {
+        goalTree += data.getVertex(v).getTag() == 2 ? 1 : 0;
+        std::vector<unsigned int> out;
+        data.getEdges(v, out);
+        for (unsigned int w : out)
+            joining += data.getVertex(v).getTag() == 1 && data.getVertex(w).getTag() == 2 ? 1 : 0;
+    }
+    CHECK(goalTree > 1);
+    CHECK(joining == 1);
+    // Every goal-tree edge points toward the goal and is free that way.
+    for (unsigned int v = 0; v < data.numVertices(); ++v)
+    {
+        std::vector<unsigned int> out;
+        data.getEdges(v, out);
+        for (unsigned int w : out)
+            CHECK(si->checkMotion(data.getVertex(v).getState(), data.getVertex(w).getState()));
+    }
+}
+
+TEST_CASE("without a ConstraintModel the planner warns and plans with the direct connector",
+          "[connector][semantics]")
+{
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    space->setBounds(0.0, 1.0);
+    ompl::geometric::SimpleSetup ss(space);
+    ss.setStateValidityChecker(
+        [](const ob::State *s)
+        {
+            return s->as<ob::RealVectorStateSpace::StateType>()->values[0] < 0.4 ||
+                   s->as<ob::RealVectorStateSpace::StateType>()->values[1] > 0.6;
+        });
+    ob::ScopedState<> start(space), goal(space);
+    start[0] = 0.1;
+    start[1] = 0.1;
+    goal[0] = 0.9;
+    goal[1] = 0.9;
+    ss.setStartAndGoalStates(start, goal);
+    auto planner = std::make_shared<ConnectorRRT>(ss.getSpaceInformation());
+    REQUIRE(planner->getConnector() == "potential");
+    ss.setPlanner(planner);
+    CapturedLog log;
+    ompl::RNG::setSeed(2);
+    REQUIRE_NOTHROW(ss.setup());
+    CHECK_THAT(log.text(), Catch::Matchers::Contains("has no ConstraintModel"));
+    CHECK(planner->makeConnector()->getName() == "direct");
+    REQUIRE(ss.solve(5.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    CHECK(ss.getSolutionPath().check());
+}
+
+TEST_CASE("every declared parameter's range string is what its setter accepts", "[connector][params]")
+{
+    auto setup = load("narrow_passage_2d");
+    ConnectorRRT planner(setup->getSpaceInformation());
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    std::vector<std::string> names;
+    planner.params().getParamNames(names);
+    CHECK(names.size() == 9);
+    for (const auto &name : names)
+    {
+        INFO(name);
+        auto &param = planner.params()[name];
+        const ParamRange range(param.getRangeSuggestion());
+        REQUIRE((range.isInterval() || range.isChoice()));
+        const std::string before = param.getValue();
+        CHECK_FALSE(param.setValue("abc"));
+        CHECK_FALSE(param.setValue(""));
+        CHECK(param.getValue() == before);
+        if (range.isChoice())
+        {
+            for (const auto &c : range.choices())
+                CHECK(param.setValue(c));
+            CHECK_FALSE(param.setValue("bogus"));
+        }
+        else
+        {
+            const auto text = [](double v)
+            {
+                std::ostringstream s;
+                s.precision(15);
+                s << v;
+                return s.str();
+            };
+            CHECK(param.setValue(text(range.lower())));
+            CHECK(param.setValue(text(range.upper())));
+            CHECK(param.getValue() == text(range.upper()));
+            const double outside = range.isIntegral() ? 1.0 : 1e-3 * (range.upper() - range.lower());
+            CHECK_FALSE(param.setValue(text(range.lower() - outside)));
+            CHECK_FALSE(param.setValue(text(range.upper() + outside)));
+            CHECK(param.getValue() == text(range.upper()));  // a refused value changes nothing
+            if (range.isIntegral())
+            {
+                CHECK_FALSE(param.setValue("1e3"));
+                CHECK_FALSE(param.setValue("2.5"));
+            }
+        }
+    }
+}
+
+TEST_CASE("bad parameter values: setters throw, setParams returns false", "[connector][params]")
+{
+    auto setup = load("narrow_passage_2d");
+    ConnectorRRT planner(setup->getSpaceInformation());
+    CHECK_THROWS_AS(planner.setTrials(0), ompl::Exception);
+    CHECK_THROWS_AS(planner.setStep(-5.0), ompl::Exception);
+    CHECK_THROWS_AS(planner.setRange(-1.0), ompl::Exception);
+    CHECK_THROWS_AS(planner.setAngularStep(100.0), ompl::Exception);
+    CHECK_THROWS_AS(planner.setConnector("bogus"), ompl::Exception);
+    CHECK_THROWS_WITH(planner.setAngularStep(100.0),
+                      Catch::Matchers::Contains("angular_step must be in [0.001, 3.14]"));
+    CapturedLog log;
+    CHECK_FALSE(planner.params().setParams({{"trials", "-1"}}));
+    CHECK(planner.getTrials() == 8);
+    CHECK_FALSE(planner.params().setParams({{"max_connector_steps", "1e3"}}));
+    CHECK(planner.getMaxConnectorSteps() == 1000);
+    CHECK_FALSE(planner.params().setParams({{"connector", "bogus"}}));
+    CHECK(planner.getConnector() == "potential");
+    CHECK(planner.params().setParams({{"orientation_weight", "0.5"}, {"direct_start", "false"}}));
+    CHECK(planner.getOrientationWeight() == 0.5);
+    CHECK_FALSE(planner.getDirectStart());
+    CHECK_THAT(log.text(), Catch::Matchers::Contains("'trials'") && Catch::Matchers::Contains("'connector'"));
+    CHECK_FALSE(planner.params().hasParam("ka"));
 }
