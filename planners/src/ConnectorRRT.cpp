@@ -158,6 +158,7 @@ namespace ompl_formation
     {
         specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
         specs_.directed = true;
+        specs_.approximateSolutions = true;
         // Every parameter goes through the ParamSet as text, checked against its range string.
         params_.declareParam<std::string>(
             "connector",

@@ -9,9 +9,6 @@
 #include <ompl/geometric/planners/est/ProjEST.h>
 #include <ompl/geometric/planners/fmt/BFMT.h>
 #include <ompl/geometric/planners/fmt/FMT.h>
-#include <ompl/geometric/planners/informedtrees/ABITstar.h>
-#include <ompl/geometric/planners/informedtrees/AITstar.h>
-#include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
@@ -25,7 +22,6 @@
 #include <ompl/geometric/planners/rlrt/BiRLRT.h>
 #include <ompl/geometric/planners/rlrt/RLRT.h>
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
-#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/LBTRRT.h>
 #include <ompl/geometric/planners/rrt/LazyLBTRRT.h>
 #include <ompl/geometric/planners/rrt/LazyRRT.h>
@@ -34,7 +30,6 @@
 #include <ompl/geometric/planners/rrt/RRTXstatic.h>
 #include <ompl/geometric/planners/rrt/RRTsharp.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
-#include <ompl/geometric/planners/rrt/SORRTstar.h>
 #include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/geometric/planners/sst/SST.h>
@@ -68,15 +63,18 @@ namespace ompl_formation
 
     PlannerRegistry::PlannerRegistry()
     {
-        // OMPL.app's config names first, then OMPL's own class names where they differ (aliases).
+        // OMPL.app's config names first, then OMPL's own class names where they differ (aliases). Left
+        // out: the informed planners (BITstar, ABITstar, AITstar, InformedRRTstar, SORRTstar), whose
+        // path-length sampler takes only RealVector, SE2 and SE3; XXL, TSRRT, VFRRT, QRRT, Thunder and
+        // Lightning, which need a decomposition, task space, vector field, quotient spaces or an
+        // experience database; pRRT, pSBL and CForest, which call the validity checker from several
+        // threads at once (docs/benchmarking.md).
         add("connectorrrt", of<ConnectorRRT>());
         add("rrtconnect", of<og::RRTConnect>());
         add("rrt", of<og::RRT>());
         add("rrtstar", of<og::RRTstar>());
         add("rrtsharp", of<og::RRTsharp>());
         add("rrtxstatic", of<og::RRTXstatic>());
-        add("informedrrtstar", of<og::InformedRRTstar>());
-        add("sorrtstar", of<og::SORRTstar>());
         add("lazyrrt", of<og::LazyRRT>());
         add("lbtrrt", of<og::LBTRRT>());
         add("lazylbtrrt", of<og::LazyLBTRRT>());
@@ -101,9 +99,6 @@ namespace ompl_formation
         add("spars2", of<og::SPARStwo>());
         add("fmt", of<og::FMT>());
         add("bfmt", of<og::BFMT>());
-        add("bitstar", of<og::BITstar>());
-        add("abitstar", of<og::ABITstar>());
-        add("aitstar", of<og::AITstar>());
         add("sst", of<og::SST>());
         add("aps", of<og::AnytimePathShortening>());
         alias("kpiece1", "kpiece");

@@ -10,10 +10,14 @@ find_program(FORMATION_MPIRUN NAMES mpirun mpiexec)
 set(_check /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/CheckCampaign.py
     --app $<TARGET_FILE:formation-benchmark> --source ${PROJECT_SOURCE_DIR}
     --work ${CMAKE_CURRENT_BINARY_DIR})
-foreach(_case smoke interrupt badparam savepaths)
+foreach(_case smoke interrupt badparam savepaths omplapp hostile)
   add_test(NAME test_benchmark_${_case} COMMAND ${_check} ${_case})
   set_tests_properties(test_benchmark_${_case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 endforeach()
+# Planner Arena's R app driven headless (CheckPlannerArena.R) on two merged logs; skipped without R.
+set(FORMATION_PLANNERARENA_DIR /usr/share/ompl/plannerarena CACHE PATH "Planner Arena's R app (ompl-plannerarena)")
+add_test(NAME test_planner_arena COMMAND ${_check} --plannerarena ${FORMATION_PLANNERARENA_DIR} plannerarena)
+set_tests_properties(test_planner_arena PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 if(FORMATION_MPIRUN)
   add_test(NAME test_benchmark_mpi COMMAND ${_check} --mpirun ${FORMATION_MPIRUN} mpi)
   set_tests_properties(test_benchmark_mpi PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)

@@ -137,7 +137,9 @@ namespace ompl_formation::apps
                 return p.lexically_normal().string();
             }
 
-            double finite(const std::string &field, const std::string &value) const
+            /** \a value as a finite number; \a expected says what else is asked of it, for the message. */
+            double finite(const std::string &field, const std::string &value,
+                          const std::string &expected = "a finite number") const
             {
                 std::size_t used = 0;
                 double v = 0.0;
@@ -150,20 +152,19 @@ namespace ompl_formation::apps
                     used = 0;
                 }
                 if (used == 0 || used != value.size() || !std::isfinite(v))
-                    fail(field, "expected a finite number, got '" + value + "'");
+                    fail(field, "expected " + expected + ", got '" + value + "'");
                 return v;
             }
 
             double positive(const std::string &field, const std::string &value, double max) const
             {
-                const double v = finite(field, value);
+                std::ostringstream expected;
+                expected << "a finite positive number";
+                if (max < std::numeric_limits<double>::max())
+                    expected << " of at most " << max;
+                const double v = finite(field, value, expected.str());
                 if (!(v > 0.0) || v > max)
-                {
-                    std::ostringstream bound;
-                    if (max < std::numeric_limits<double>::max())
-                        bound << " of at most " << max;
-                    fail(field, "expected a positive number" + bound.str() + ", got '" + value + "'");
-                }
+                    fail(field, "expected " + expected.str() + ", got '" + value + "'");
                 return v;
             }
 
@@ -323,7 +324,8 @@ namespace ompl_formation::apps
         parser.finish();
         if (config.outputDirectory.empty())
             config.outputDirectory = fs::path(origin).parent_path().lexically_normal().string();
-        config.output = (fs::path(config.outputDirectory) / (config.name + ".log")).string();
+        config.output =
+            (fs::path(config.outputDirectory) / (config.name + ".log")).lexically_normal().string();
         return config;
     }
 }  // namespace ompl_formation::apps
