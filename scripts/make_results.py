@@ -171,7 +171,9 @@ def build_database(args):
 def write_tables(database, path):
     db = sqlite3.connect(database)
     rows = db.execute(
-        "SELECT e.name, p.name, COUNT(*), AVG(r.solved), AVG(r.iterations), AVG(r.time), "
+        # Exact solutions only: OMPL's "solved" includes approximate ones.
+        "SELECT e.name, p.name, COUNT(*), AVG(r.solved AND NOT COALESCE(r.approximate_solution, 0)), "
+        "AVG(r.iterations), AVG(r.time), "
         "GROUP_CONCAT(DISTINCT e.hostname) FROM runs r JOIN experiments e ON r.experimentid = e.id "
         "JOIN plannerConfigs p ON r.plannerid = p.id GROUP BY e.name, p.name ORDER BY e.name, p.name").fetchall()
     with open(path, "w") as f:

@@ -71,13 +71,17 @@ def load_database(path):
     columns = {row[1] for row in db.execute("PRAGMA table_info(runs)")}
     pick = lambda c: ("r." + c) if c in columns else "NULL"
     rows = db.execute(
-        "SELECT e.name, p.name, r.solved, %s, r.time, %s, %s, %s FROM runs r JOIN experiments e "
+        "SELECT e.name, p.name, r.solved, %s, %s, r.time, %s, %s, %s FROM runs r JOIN experiments e "
         "ON r.experimentid = e.id JOIN plannerConfigs p ON r.plannerid = p.id ORDER BY r.id"
-        % (pick("iterations"), pick("solution_length"), pick("seed"), pick("connector_time"))).fetchall()
+        % (pick("approximate_solution"), pick("iterations"), pick("solution_length"), pick("seed"),
+           pick("connector_time"))).fetchall()
     grouped = {}
-    for experiment, planner, solved, iterations, seconds, length, seed, connector in rows:
+    for experiment, planner, solved, approximate, iterations, seconds, length, seed, connector in rows:
+        # OMPL's "solved" counts approximate solutions (ConnectorRRT reports them as RRTConnect does);
+        # the tables count only runs that reached the goal.
         grouped.setdefault(experiment, {}).setdefault(short_name(planner), []).append(
-            {"solved": bool(solved), "iterations": iterations, "time": seconds, "length": length, "seed": seed,
+            {"solved": bool(solved) and not approximate, "iterations": iterations, "time": seconds, "length": length,
+             "seed": seed,
              "connector_time": connector})
     info_columns = [row[1] for row in db.execute("PRAGMA table_info(experiments)")]
     experiments = {}
