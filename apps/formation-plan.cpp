@@ -67,8 +67,7 @@ namespace
         add("step", po::value<std::string>(), "Potential-Extend step limit on lengths (ConnectorRRT)");
         add("angular-step", po::value<std::string>(),
             "Potential-Extend step limit on angles, rad (ConnectorRRT)");
-        add("orientation-weight", po::value<std::string>(),
-            "Potential-Extend weight of angles (ConnectorRRT)");
+        add("angle-weight", po::value<std::string>(), "Potential-Extend weight of angles (ConnectorRRT)");
         add("trials", po::value<std::string>(), "Random-Extend trials per step (ConnectorRRT)");
         add("radius", po::value<std::string>(), "Random-Extend neighbourhood radius (ConnectorRRT)");
         add("max-connector-steps", po::value<std::string>(), "Extend steps per Connect (ConnectorRRT)");
@@ -87,8 +86,8 @@ namespace
                                      "SCENARIO.yaml", o.scenario);
         if (const int code = line.parse(argc, argv, visible, vm); code >= 0)
             return code;
-        for (const char *name : {"connector", "step", "angular-step", "orientation-weight", "trials",
-                                 "radius", "max-connector-steps"})
+        for (const char *name :
+             {"connector", "step", "angular-step", "angle-weight", "trials", "radius", "max-connector-steps"})
             if (vm.count(name))
             {
                 std::string param = name;

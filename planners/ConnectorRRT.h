@@ -43,7 +43,7 @@ namespace ompl_formation
 
         Parameters (declareParam, for benchmark configs and MoveIt-style maps; range strings in
         docs/connectors.md): connector (direct|potential|random, default potential), range, step,
-        angular_step, orientation_weight, trials, radius, direct_start, max_connector_steps. Every
+        angular_step, angle_weight, trials, radius, direct_start, max_connector_steps. Every
         setter throws ompl::Exception on a value outside its range string; through the ParamSet
         (setParam, setParams) such a value, or one that is not a number of the parameter's type, is
         refused: the call returns false and logs the parameter and what was expected. Progress
@@ -81,11 +81,11 @@ namespace ompl_formation
         /** \brief See setAngularStep(). */
         double getAngularStep() const { return angularStep_; }
         /** \brief Potential-Extend's weight of angles against lengths, K of seed Eq. 3.5, in [0, 100]
-            (default 0.1; parameter "orientation_weight", not the scenario's metric weight ka).
-            \throws ompl::Exception */
-        void setOrientationWeight(double weight);
-        /** \brief See setOrientationWeight(). */
-        double getOrientationWeight() const { return orientationWeight_; }
+            (default 0.1; parameter "angle_weight"). Not the space's metric weight Ka (the scenario's
+            `ka`, FormationStateSpace::setOrientationWeight, default 6). \throws ompl::Exception */
+        void setAngleWeight(double weight);
+        /** \brief See setAngleWeight(). */
+        double getAngleWeight() const { return angleWeight_; }
         /** \brief Random-Extend's N_trials, in [1, 1000] (default 8). \throws ompl::Exception */
         void setTrials(unsigned int trials);
         /** \brief See setTrials(). */
@@ -149,7 +149,7 @@ namespace ompl_formation
         ompl::base::StateSamplerPtr sampler_;
         Tree startTree_, goalTree_;
         std::string connectorName_{"potential"};
-        double range_{0.0}, step_{0.5}, angularStep_{0.15}, orientationWeight_{0.1}, radius_{0.0};
+        double range_{0.0}, step_{0.5}, angularStep_{0.15}, angleWeight_{0.1}, radius_{0.0};
         unsigned int trials_{8}, maxConnectorSteps_{1000};
         bool directStart_{true};
         /** \brief Whether setup() fell back to the direct connector (no ConstraintModel). */

@@ -42,11 +42,11 @@ namespace ompl_formation
         void setAngularStep(double step) { angularStep_ = step; }
         /** \brief See setAngularStep(). */
         double getAngularStep() const { return angularStep_; }
-        /** \brief Weight Ka of angles against lengths in the step's objective (>= 0; default 0.1,
-            seed Eq. 3.5). */
-        void setOrientationWeight(double ka) { ka_ = ka; }
-        /** \brief See setOrientationWeight(). */
-        double getOrientationWeight() const { return ka_; }
+        /** \brief Weight K of angles against lengths in the step's objective (>= 0; default 0.1,
+            seed Eq. 3.5); not the space's Ka. */
+        void setAngleWeight(double weight) { angleWeight_ = weight; }
+        /** \brief See setAngleWeight(). */
+        double getAngleWeight() const { return angleWeight_; }
 
       private:
         /** \brief Computes the step dx from \a x toward tangent vector \a delta within \a scale times
@@ -58,7 +58,7 @@ namespace ompl_formation
             that restore the linearized margins; returns whether it is there. */
         bool correct(ompl::base::State *state, double scale);
 
-        double step_{0.5}, angularStep_{0.15}, ka_{0.1};
+        double step_{0.5}, angularStep_{0.15}, angleWeight_{0.1};
         PolytopeProjection projection_;
         std::vector<PolytopeProjection::HalfSpace> halfSpaces_;
         std::vector<GradientEntry> gradient_;

@@ -32,7 +32,7 @@ namespace ompl_formation
         const char *const kRangeRange = "0.:1.:10000.";
         const char *const kStepRange = "0.001:0.01:100.";
         const char *const kAngularStepRange = "0.001:0.01:3.14";
-        const char *const kOrientationWeightRange = "0.:0.1:100.";
+        const char *const kAngleWeightRange = "0.:0.1:100.";
         const char *const kTrialsRange = "1:1:1000";
         const char *const kRadiusRange = "0.:0.1:10000.";
         const char *const kMaxConnectorStepsRange = "0:1:1000000";
@@ -133,9 +133,9 @@ namespace ompl_formation
         angularStep_ = inRange("angular_step", kAngularStepRange, step);
     }
 
-    void ConnectorRRT::setOrientationWeight(double weight)
+    void ConnectorRRT::setAngleWeight(double weight)
     {
-        orientationWeight_ = inRange("orientation_weight", kOrientationWeightRange, weight);
+        angleWeight_ = inRange("angle_weight", kAngleWeightRange, weight);
     }
 
     void ConnectorRRT::setTrials(unsigned int trials)
@@ -179,8 +179,8 @@ namespace ompl_formation
         declareChecked<double>("step", kStepRange, &ConnectorRRT::setStep, &ConnectorRRT::getStep);
         declareChecked<double>("angular_step", kAngularStepRange, &ConnectorRRT::setAngularStep,
                                &ConnectorRRT::getAngularStep);
-        declareChecked<double>("orientation_weight", kOrientationWeightRange,
-                               &ConnectorRRT::setOrientationWeight, &ConnectorRRT::getOrientationWeight);
+        declareChecked<double>("angle_weight", kAngleWeightRange, &ConnectorRRT::setAngleWeight,
+                               &ConnectorRRT::getAngleWeight);
         declareChecked<unsigned int>("trials", kTrialsRange, &ConnectorRRT::setTrials,
                                      &ConnectorRRT::getTrials);
         declareChecked<double>("radius", kRadiusRange, &ConnectorRRT::setRadius, &ConnectorRRT::getRadius);
@@ -232,7 +232,7 @@ namespace ompl_formation
             auto p = std::make_shared<PotentialConnector>(si_, model_);
             p->setStep(step_);
             p->setAngularStep(angularStep_);
-            p->setOrientationWeight(orientationWeight_);
+            p->setAngleWeight(angleWeight_);
             c = p;
         }
         c->setMaxSteps(maxConnectorSteps_);

@@ -116,7 +116,7 @@ namespace ompl_formation
         const std::size_t n = model_->tangentDimension();
         weights_.resize(n);
         for (std::size_t c = 0; c < n; ++c)
-            weights_[c] = model_->isRotational(c) ? std::max(ka_, 1e-6) : 1.0;
+            weights_[c] = model_->isRotational(c) ? std::max(angleWeight_, 1e-6) : 1.0;
         dense_.setZero(n);
         predictorMultipliers_.setZero(model_->numConstraints());
         correctorMultipliers_.setZero(model_->numConstraints());

@@ -481,8 +481,8 @@ TEST_CASE("bad parameter values: setters throw, setParams returns false", "[conn
     CHECK(planner.getMaxConnectorSteps() == 1000);
     CHECK_FALSE(planner.params().setParams({{"connector", "bogus"}}));
     CHECK(planner.getConnector() == "potential");
-    CHECK(planner.params().setParams({{"orientation_weight", "0.5"}, {"direct_start", "false"}}));
-    CHECK(planner.getOrientationWeight() == 0.5);
+    CHECK(planner.params().setParams({{"angle_weight", "0.5"}, {"direct_start", "false"}}));
+    CHECK(planner.getAngleWeight() == 0.5);
     CHECK_FALSE(planner.getDirectStart());
     CHECK_THAT(log.text(), Catch::Matchers::Contains("'trials'") && Catch::Matchers::Contains("'connector'"));
     CHECK_FALSE(planner.params().hasParam("ka"));
