@@ -1,4 +1,5 @@
-# Installs the library, its headers and a relocatable package config for find_package(ompl_formation).
+# Installs the library, its headers, the programs and a relocatable package config for
+# find_package(ompl_formation).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -14,6 +15,16 @@ foreach(module ${formation_modules})
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ompl_formation/${module}
     FILES_MATCHING PATTERN "*.h" PATTERN "src" EXCLUDE)
 endforeach()
+# The programs, in bin/ next to lib/ (found through their RPATH wherever the prefix goes), exported
+# as ompl_formation::formation-plan etc. so that a consumer's build can run them; the plotting
+# scripts as formation-plot-trajectory and formation-plot-ocp.
+set(formation_programs formation-plan formation-benchmark formation-ocp)
+set_target_properties(${formation_programs} PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS ${formation_programs} EXPORT ompl_formationTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_trajectory.py DESTINATION ${CMAKE_INSTALL_BINDIR}
+  RENAME formation-plot-trajectory)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_ocp.py DESTINATION ${CMAKE_INSTALL_BINDIR}
+  RENAME formation-plot-ocp)
 install(EXPORT ompl_formationTargets NAMESPACE ompl_formation::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_formation)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/ompl_formationConfig.cmake.in

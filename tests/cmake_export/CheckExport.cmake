@@ -1,22 +1,69 @@
-# Run by ctest as a script: install, build the consumer against the install, run it.
+# Run by ctest as a script: install the project to a scratch prefix, build the consumer against the
+# install and run it (consumer: a scenario file with RRTConnect; api_example: docs/api.md; ompl_user:
+# ConnectorRRT as an OMPL user meets it), then run the installed programs from the prefix: formation-plan
+# on an installed scenario, formation-benchmark on a config in OMPL.app's style (its log converted
+# with ompl_benchmark_statistics when Debian's ompl-demos is there), formation-ocp and the plotting
+# scripts.
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
-execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix}
-  RESULT_VARIABLE rc OUTPUT_QUIET)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "install failed: ${rc}")
+
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+  set(err "${err}" PARENT_SCOPE)
+endfunction()
+
+run("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+run("configuring the consumer" ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${WORK_DIR}/build
+  -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+run("building the consumer" ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+
+run("consumer" ${WORK_DIR}/build/consumer ${SCENARIO})
+if(NOT out MATCHES "solved 1")
+  message(FATAL_ERROR "the consumer did not solve: ${out}")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${WORK_DIR}/build
-  -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "configuring the consumer failed: ${rc}")
+foreach(program api_example ompl_user)
+  run(${program} ${WORK_DIR}/build/${program})
+  message(STATUS "${program}: ${out}")
+endforeach()
+
+# The installed programs, from the prefix alone.
+set(scenarios ${prefix}/share/ompl_formation/scenarios)
+run("installed formation-plan" ${prefix}/bin/formation-plan ${scenarios}/simple_maneuver.yaml --planner RRTConnect
+  --out ${WORK_DIR}/plan --quiet)
+if(NOT EXISTS ${WORK_DIR}/plan/summary.json)
+  message(FATAL_ERROR "formation-plan wrote no summary.json")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/build RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "building the consumer failed: ${rc}")
+file(WRITE ${WORK_DIR}/campaign/omplapp.cfg "# OMPL.app's style: inline comments, a renamed instance, output directory
+[problem]
+name=installed                   # experiment name
+scenario=${scenarios}/narrow_passage_2d.yaml
+[benchmark]
+time_limit=0.5                   # s per run
+mem_limit=1000.0
+run_count=2
+output=logs                      # a directory, next to this file
+[planner]
+RRTConnect=
+rrtconnect=
+rrtconnect.range=0.05
+rrtconnect.name=short
+connectorrrt=
+")
+run("installed formation-benchmark" ${prefix}/bin/formation-benchmark ${WORK_DIR}/campaign/omplapp.cfg --quiet)
+set(log ${WORK_DIR}/campaign/logs/installed.log)
+if(NOT EXISTS ${log})
+  message(FATAL_ERROR "formation-benchmark wrote no ${log}")
 endif()
-execute_process(COMMAND ${WORK_DIR}/build/consumer ${SCENARIO} RESULT_VARIABLE rc OUTPUT_VARIABLE out)
-message(STATUS "${out}")
-if(NOT rc EQUAL 0 OR NOT out MATCHES "solved 1")
-  message(FATAL_ERROR "the consumer did not solve: ${rc}")
+find_program(STATISTICS ompl_benchmark_statistics)
+if(STATISTICS)
+  run("ompl_benchmark_statistics" /usr/bin/python3 ${STATISTICS} ${log} -d ${WORK_DIR}/campaign/installed.db)
 endif()
+run("installed formation-ocp" ${prefix}/bin/formation-ocp --help)
+foreach(script formation-plot-trajectory formation-plot-ocp)
+  run("installed ${script}" ${prefix}/bin/${script} --help)
+endforeach()
+message(STATUS "installed programs ran from ${prefix}/bin")

@@ -1,6 +1,16 @@
-# A project outside the tree that uses the installed library, as other OMPL code would.
+# A project outside the tree that uses the installed library and programs, as other OMPL code would.
 cmake_minimum_required(VERSION 3.16)
 project(ompl_formation_consumer LANGUAGES CXX)
 find_package(ompl_formation REQUIRED)
+foreach(program formation-plan formation-benchmark formation-ocp)
+  if(NOT TARGET ompl_formation::${program})
+    message(FATAL_ERROR "the package exports no ompl_formation::${program}")
+  endif()
+endforeach()
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE ompl_formation::ompl_formation)
+# docs/api.md's examples.
+add_executable(api_example ApiExample.cpp)
+target_link_libraries(api_example PRIVATE ompl_formation::ompl_formation)
+add_executable(ompl_user OmplUser.cpp)
+target_link_libraries(ompl_user PRIVATE ompl_formation::ompl_formation)
