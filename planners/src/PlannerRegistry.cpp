@@ -3,7 +3,6 @@
 #include "ompl_formation/planners/ConnectorRRT.h"
 #include "ompl_formation/planners/ParamRange.h"
 
-#include <ompl/geometric/planners/AnytimePathShortening.h>
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/est/ProjEST.h>
@@ -23,7 +22,6 @@
 #include <ompl/geometric/planners/rlrt/RLRT.h>
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
 #include <ompl/geometric/planners/rrt/LBTRRT.h>
-#include <ompl/geometric/planners/rrt/LazyLBTRRT.h>
 #include <ompl/geometric/planners/rrt/LazyRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -67,8 +65,10 @@ namespace ompl_formation
         // out: the informed planners (BITstar, ABITstar, AITstar, InformedRRTstar, SORRTstar), whose
         // path-length sampler takes only RealVector, SE2 and SE3; XXL, TSRRT, VFRRT, QRRT, Thunder and
         // Lightning, which need a decomposition, task space, vector field, quotient spaces or an
-        // experience database; pRRT, pSBL and CForest, which call the validity checker from several
-        // threads at once (docs/benchmarking.md).
+        // experience database; pRRT, pSBL, CForest and AnytimePathShortening (OMPL.app's aps), which
+        // run planners or checks in several threads at once (an exact aps solution failed
+        // re-certification); LazyLBTRRT, which fails an assertion of OMPL 1.5's LPAstarOnGraph
+        // ("v != source_->getId()") on a formation (docs/benchmarking.md).
         add("connectorrrt", of<ConnectorRRT>());
         add("rrtconnect", of<og::RRTConnect>());
         add("rrt", of<og::RRT>());
@@ -77,7 +77,6 @@ namespace ompl_formation
         add("rrtxstatic", of<og::RRTXstatic>());
         add("lazyrrt", of<og::LazyRRT>());
         add("lbtrrt", of<og::LBTRRT>());
-        add("lazylbtrrt", of<og::LazyLBTRRT>());
         add("bitrrt", of<og::BiTRRT>());
         add("trrt", of<og::TRRT>());
         add("rlrt", of<og::RLRT>());
@@ -100,12 +99,10 @@ namespace ompl_formation
         add("fmt", of<og::FMT>());
         add("bfmt", of<og::BFMT>());
         add("sst", of<og::SST>());
-        add("aps", of<og::AnytimePathShortening>());
         alias("kpiece1", "kpiece");
         alias("bkpiece1", "bkpiece");
         alias("lbkpiece1", "lbkpiece");
         alias("sparstwo", "spars2");
-        alias("anytimepathshortening", "aps");
     }
 
     std::string PlannerRegistry::key(const std::string &name)

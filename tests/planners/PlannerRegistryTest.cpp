@@ -64,11 +64,10 @@ TEST_CASE("parameters are set from a string map and checked", "[registry]")
 TEST_CASE("OMPL.app's planner names and OMPL's class names, in any case", "[registry]")
 {
     const auto &registry = PlannerRegistry::standard();
-    // OMPL.app's geometric planners (its benchmark documentation), all of which run on a formation.
+    // OMPL.app's geometric planners (its benchmark documentation) but aps (docs/benchmarking.md).
     for (const char *name :
-         {"kpiece",      "bkpiece", "lbkpiece",   "est",     "sbl",     "prm",    "lazyprm",
-          "lazyprmstar", "rrt",     "rrtconnect", "lazyrrt", "rrtstar", "lbtrrt", "trrt",
-          "spars",       "spars2",  "stride",     "pdst",    "fmt",     "aps"})
+         {"kpiece", "bkpiece", "lbkpiece", "est", "sbl", "prm", "lazyprm", "lazyprmstar", "rrt", "rrtconnect",
+          "lazyrrt", "rrtstar", "lbtrrt", "trrt", "spars", "spars2", "stride", "pdst", "fmt"})
     {
         INFO(name);
         CHECK(registry.has(name));
@@ -77,7 +76,7 @@ TEST_CASE("OMPL.app's planner names and OMPL's class names, in any case", "[regi
     CHECK(registry.resolve("KPIECE1") == "kpiece");
     CHECK(registry.resolve("SPARStwo") == "spars2");
     CHECK(registry.resolve("PRMstar") == "prmstar");
-    CHECK(registry.resolve("AnytimePathShortening") == "aps");
+    CHECK_FALSE(registry.has("aps"));  // its paths failed re-certification
     CHECK(registry.has("ConnectorRRT"));
     CHECK_FALSE(registry.has("XXL"));      // needs a workspace decomposition a formation has not
     CHECK_FALSE(registry.has("BITstar"));  // its informed sampler takes only RealVector, SE2, SE3
