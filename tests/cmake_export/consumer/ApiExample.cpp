@@ -1,6 +1,8 @@
 // The examples of docs/api.md, built against the installed package: a Scenario built in code
 // (no file) planned with ConnectorRRT, and a ConstraintModel wired into the user's own validity
 // checker, planned with OMPL's RRTConnect. Prints "api ok" when every check holds.
+#include "Expect.h"
+
 #include <ompl_formation/planners/ConnectorRRT.h>
 #include <ompl_formation/spaces/FormationSetup.h>
 
@@ -19,17 +21,6 @@ namespace of = ompl_formation;
 
 namespace
 {
-    int failures = 0;
-
-    void expect(bool condition, const char *what)
-    {
-        if (!condition)
-        {
-            std::cout << "FAILED: " << what << "\n";
-            ++failures;
-        }
-    }
-
     // [scenario]
     /** Two spacecraft that swap places along x (1 m apart at least), the first turning its telescope
         from +x to +y while keeping it out of a 30 degree cone around the sun direction +z. */
@@ -131,6 +122,6 @@ int main()
         setup.setPlanner(connector);
         expect(setup.solve(10.0) == ob::PlannerStatus::EXACT_SOLUTION, "ConnectorRRT with the model given");
     }
-    std::cout << (failures == 0 ? "api ok" : "api FAILED") << "\n";
-    return failures == 0 ? 0 : 1;
+    std::cout << (failures() == 0 ? "api ok" : "api FAILED") << "\n";
+    return failures() == 0 ? 0 : 1;
 }

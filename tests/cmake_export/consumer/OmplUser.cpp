@@ -1,6 +1,8 @@
 // What an OMPL 1.5 user relies on, against the installed package: ConnectorRRT's outcomes as
 // RRTConnect's, its parameters refused through the ParamSet, the registry's OMPL names, and
 // ConnectorRRT in ompl::tools::Benchmark. Prints "ompl user ok" when every check holds.
+#include "Expect.h"
+
 #include <ompl_formation/planners/ConnectorRRT.h>
 #include <ompl_formation/planners/PlannerRegistry.h>
 #include <ompl_formation/spaces/PlaneSetup.h>
@@ -21,17 +23,6 @@ namespace of = ompl_formation;
 
 namespace
 {
-    int failures = 0;
-
-    void expect(bool condition, const char *what)
-    {
-        if (!condition)
-        {
-            std::cout << "FAILED: " << what << "\n";
-            ++failures;
-        }
-    }
-
     /** Start (0.1, 0.5), goal (0.9, 0.5); a wall at x = 0.8 from bottom to top when \a walled. */
     of::PlaneScenario plane(bool walled)
     {
@@ -132,6 +123,6 @@ int main()
                "ConnectorRRT's progress in the log");
         expect(benchmark.getRecordedExperimentData().planners.at(0).runs.size() == 2, "two runs");
     }
-    std::cout << (failures == 0 ? "ompl user ok" : "ompl user FAILED") << "\n";
-    return failures == 0 ? 0 : 1;
+    std::cout << (failures() == 0 ? "ompl user ok" : "ompl user FAILED") << "\n";
+    return failures() == 0 ? 0 : 1;
 }
