@@ -1,5 +1,6 @@
 // formation-benchmark: runs a benchmark config (OMPL.app's ini format, docs/benchmarking.md) through
-// OMPL's Benchmark harness and writes OMPL's log format for ompl_benchmark_statistics / Planner Arena.
+// OMPL's Benchmark harness and writes OMPL's log format for ompl_benchmark_statistics / Planner Arena,
+// as <output directory>/<name>.log (the config's directory by default, as in OMPL.app; --out DIR).
 // Under mpirun or srun the runs are spread over the ranks by index (and so by seed), one log per rank.
 // [benchmark] save_paths = all|shortest saves solution paths next to the log (SolutionPathSaver.h).
 // Exit codes: 0 campaign complete, 1 runtime failure, 2 bad input, 130 interrupted (finished runs kept
