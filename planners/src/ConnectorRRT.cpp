@@ -203,7 +203,7 @@ namespace ompl_formation
 
     void ConnectorRRT::setConnector(const std::string &name)
     {
-        if (name != "direct" && name != "potential" && name != "random")
+        if (!ParamRange(kConnectors).check(name).empty())
             throw ompl::Exception("ConnectorRRT: unknown connector '" + name +
                                   "'; expected direct, potential or random");
         connectorName_ = name;
