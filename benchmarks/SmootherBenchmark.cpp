@@ -6,7 +6,7 @@
 // (straight lines at the parabolic/constant profile: the analog of DIDO) against smoothing the plan,
 // quadratic cost. Method "multistart": the best of 5 Ipopt runs from perturbed warm starts (seed --seed), the
 // reference of the 2% goal. --cold: IpoptSmoother::setWarmStarts(false);
-// --unretained-heap: IpoptSmoother::setRetainHeap(false); --dynamics zoh|euler: the dynamics model instead of
+// --unretained-heap: IpoptSmoother::SolverOptions::retainHeap false; --dynamics zoh|euler: the dynamics model instead of
 // the file's. Usage: smoother-benchmark
 // [--plan-time S] [--seed N] [--cost l1|quadratic|both]
 //                           [--hessian exact|lbfgs|both] [--methods
@@ -219,7 +219,7 @@ namespace
     /** Best of \a runs Ipopt smoothings from warm starts perturbed by N(0, sigma^2) per position
         coordinate and per quaternion component (sigma = 0.05 length units / 0.02), seeded by \a seed;
         only runs whose own result passes the check (no fallback) count; \a retainHeap as in
-        IpoptSmoother::setRetainHeap(). */
+        IpoptSmoother::SolverOptions::retainHeap. */
     SmoothingResult multiStart(const FormationSetup &setup, const Trajectory &initial, CostType cost,
                                int runs, unsigned long seed, bool retainHeap)
     {

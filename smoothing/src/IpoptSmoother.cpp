@@ -39,7 +39,7 @@ namespace ompl_formation
             }
         }
 
-        /** See IpoptSmoother::setRetainHeap(): glibc keeps blocks up to 1 GiB in the heap and freed
+        /** See IpoptSmoother::SolverOptions::retainHeap: glibc keeps blocks up to 1 GiB in the heap and freed
             memory at its top, instead of mapping each large block anew. */
         void retainFreedHeap()
         {
