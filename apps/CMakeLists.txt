@@ -10,8 +10,9 @@ formation_set_warnings(formation_app_support)
 
 
 add_executable(formation-plan formation-plan.cpp)
-target_link_libraries(formation-plan PRIVATE formation_app_support Boost::program_options)
+target_link_libraries(formation-plan PRIVATE formation_app_support formation_viewer Boost::program_options)
 formation_set_warnings(formation-plan)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/OcpCMake.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/BenchmarkCMake.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/ViewerCMake.cmake)

@@ -11,6 +11,7 @@
 #include "support/PathWriter.h"
 #include "support/ProgressLog.h"
 #include "support/SmoothingStage.h"
+#include "viewer/ViewerPage.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
@@ -291,6 +292,8 @@ int main(int argc, char **argv)
         std::cerr << "formation-plan: " << e.what() << "\n";
         return 2;
     }
+    if (pathVerified)  // the 3D viewer of the files above; a failure is reported, the run's outcome stands
+        apps::ViewerPage().writeAndReport(o.out, "", "formation-plan", log);
     {
         std::string files = pathVerified ? "path.csv,path.json," : "";
         if (trajectoryWritten)

@@ -26,3 +26,8 @@ install(FILES ${PROJECT_BINARY_DIR}/ompl_formationConfig.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_formation)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_formation/scenarios
   FILES_MATCHING PATTERN "*.yaml")
+# The programs, with the viewer template where formation-view and formation-plan look for it
+# (share/ompl_formation/viewer beside bin/, docs/viewer.md).
+set_target_properties(formation-plan formation-view PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS formation-plan formation-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/apps/viewer/template/ DESTINATION ${FORMATION_VIEWER_INSTALL_SUBDIR})

@@ -6,6 +6,7 @@
 #include "ompl_formation/spaces/FormationConstraint.h"
 #include "ompl_formation/spaces/FormationSetup.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,8 +23,8 @@ namespace ompl_formation
         explicit TrajectoryWriter(std::vector<std::string> names);
 
         /** \brief Writer with the scenario name, spacecraft names and constraints of \a setup; its pointing
-            definitions (type, spacecraft, body vector, inertial vector or target, angle) go into
-            trajectory.json for the figures. */
+            definitions (type, spacecraft, body vector, inertial vector or target, angle), workspace box,
+            collision radius and safety fraction go into trajectory.json for the figures and the viewer. */
         explicit TrajectoryWriter(const FormationSetup &setup);
 
         /** \brief Constraints whose true margins at every point go into trajectory.json; default none
@@ -50,10 +51,18 @@ namespace ompl_formation
       private:
         void check(const Trajectory &trajectory) const;
 
+        /** The scenario's workspace box (length units), collision radius R and safety fraction s. */
+        struct Geometry
+        {
+            Eigen::Vector3d lower, upper;
+            double collisionRadius, safetyMargin;
+        };
+
         std::string scenario_;
         std::vector<std::string> names_;
         std::vector<Scenario::Pointing> pointing_;
         std::vector<FormationConstraintPtr> constraints_;
+        std::optional<Geometry> geometry_;
     };
 }  // namespace ompl_formation
 

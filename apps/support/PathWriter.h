@@ -3,6 +3,8 @@
 
 #include "ompl_formation/spaces/ConstrainedSetup.h"
 #include "ompl_formation/spaces/FormationSetup.h"
+#include "ompl_formation/spaces/JsonWriter.h"
+#include "ompl_formation/spaces/PlaneScenario.h"
 
 #include <string>
 
@@ -11,13 +13,22 @@ namespace ompl_formation::apps
     /** \brief Writes a planned path as path.csv and path.json, each atomically. A formation path
         has one CSV row per waypoint and spacecraft (waypoint, spacecraft, x, y, z, qx, qy, qz, qw;
         quaternions scalar last, body to inertial, docs/constraints.md); a plane path one row per
-        waypoint (waypoint, x, y). */
+        waypoint (waypoint, x, y). path.json adds the problem's geometry (writeGeometry()); a plane
+        path also every constraint's true and safe margins per waypoint. */
     class PathWriter
     {
       public:
         /** \brief Writes \a path of \a setup into directory \a dir. */
         static void write(const ConstrainedSetup &setup, const ompl::geometric::PathGeometric &path,
                           const std::string &dir);
+
+        /** \brief Writes the members "workspace" ({"lower", "upper"}, length units), "collision_radius"
+            (R, 0 = none) and "safety_margin" (s) of \a scenario into the open object of \a json. */
+        static void writeGeometry(JsonWriter &json, const Scenario &scenario);
+
+        /** \brief Writes the members "workspace" ({"lower", "upper"}), "safety_margin" (s) and "ellipses"
+            ([{"center", "axes"}], Eq. 3.4) of \a scenario into the open object of \a json. */
+        static void writeGeometry(JsonWriter &json, const PlaneScenario &scenario);
 
       private:
         static void writeFormation(const FormationSetup &setup, const ompl::geometric::PathGeometric &path,

@@ -41,7 +41,9 @@ namespace ompl_formation
     TrajectoryWriter::TrajectoryWriter(const FormationSetup &setup)
         : scenario_(setup.getScenario().name),
           pointing_(setup.getScenario().pointing),
-          constraints_(setup.getConstraintModel()->getConstraints())
+          constraints_(setup.getConstraintModel()->getConstraints()),
+          geometry_(Geometry{setup.getScenario().lowerBound, setup.getScenario().upperBound,
+                             setup.getScenario().collisionRadius, setup.getScenario().safetyMargin})
     {
         for (const auto &s : setup.getScenario().spacecraft)
             names_.push_back(s.name);
@@ -103,6 +105,13 @@ namespace ompl_formation
         for (unsigned int k = 0; k <= last; ++k)
             time(k) = k * trajectory.timeStep();
         w.field("time", time);
+        if (geometry_)
+        {
+            w.beginObject("workspace").field("lower", geometry_->lower).field("upper", geometry_->upper);
+            w.endObject();
+            w.field("collision_radius", geometry_->collisionRadius);
+            w.field("safety_margin", geometry_->safetyMargin);
+        }
         w.beginArray("spacecraft");
         for (unsigned int i = 0; i < trajectory.numSpacecraft(); ++i)
         {

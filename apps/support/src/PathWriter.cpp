@@ -4,6 +4,7 @@
 #include "ompl_formation/common/JsonWriter.h"
 
 #include "ompl_formation/spaces/PlaneConstraintModel.h"
+#include "ompl_formation/spaces/PlaneSetup.h"
 
 namespace ompl_formation::apps
 {
@@ -14,6 +15,28 @@ namespace ompl_formation::apps
             writeFormation(*formation, path, dir);
         else
             writePlane(setup, path, dir);
+    }
+
+    void PathWriter::writeGeometry(JsonWriter &json, const Scenario &scenario)
+    {
+        json.beginObject("workspace")
+            .field("lower", scenario.lowerBound)
+            .field("upper", scenario.upperBound)
+            .endObject();
+        json.field("collision_radius", scenario.collisionRadius)
+            .field("safety_margin", scenario.safetyMargin);
+    }
+
+    void PathWriter::writeGeometry(JsonWriter &json, const PlaneScenario &scenario)
+    {
+        json.beginObject("workspace")
+            .field("lower", scenario.lowerBound)
+            .field("upper", scenario.upperBound)
+            .endObject();
+        json.field("safety_margin", scenario.safetyMargin).beginArray("ellipses");
+        for (const auto &e : scenario.ellipses)
+            json.beginObject().field("center", e.center).field("axes", e.axes).endObject();
+        json.endArray();
     }
 
     void PathWriter::writePlane(const ConstrainedSetup &setup, const ompl::geometric::PathGeometric &path,
@@ -37,6 +60,28 @@ namespace ompl_formation::apps
                 .value(PlaneConstraintModel::point(path.getState(w)).x())
                 .value(PlaneConstraintModel::point(path.getState(w)).y())
                 .endArray();
+        json.endArray();
+        // The problem's geometry and every ellipse's margins per waypoint, for formation-view.
+        if (const auto *plane = dynamic_cast<const PlaneSetup *>(&setup))
+            writeGeometry(json, plane->getScenario());
+        const ConstraintModel &model = *setup.getModel();
+        const auto count = static_cast<Eigen::Index>(path.getStateCount());
+        Eigen::MatrixXd real(model.numConstraints(), count), safe(model.numConstraints(), count);
+        for (Eigen::Index w = 0; w < count; ++w)
+        {
+            model.margins(path.getState(static_cast<std::size_t>(w)), ConstraintLimit::True, real.col(w));
+            model.margins(path.getState(static_cast<std::size_t>(w)), ConstraintLimit::Safe, safe.col(w));
+        }
+        json.beginArray("constraints");
+        for (std::size_t k = 0; k < model.numConstraints(); ++k)
+        {
+            const auto row = static_cast<Eigen::Index>(k);
+            json.beginObject()
+                .field("name", model.constraintName(k))
+                .field("true_margin", Eigen::VectorXd(real.row(row).transpose()))
+                .field("safe_margin", Eigen::VectorXd(safe.row(row).transpose()))
+                .endObject();
+        }
         json.endArray().endObject();
         file.commit();
     }
@@ -68,6 +113,7 @@ namespace ompl_formation::apps
         for (const auto &c : craft)
             names.push_back(c.name);
         json.field("spacecraft", names);
+        writeGeometry(json, setup.getScenario());
         json.beginArray("waypoints");
         for (std::size_t w = 0; w < path.getStateCount(); ++w)
         {
