@@ -7,7 +7,7 @@ DEBIAN_PACKAGES := cmake g++ make pkg-config libompl-dev libeigen3-dev coinor-li
 	libboost-dev libboost-program-options-dev libboost-serialization-dev \
 	libboost-filesystem-dev libboost-system-dev libode-dev catch2 libyaml-cpp-dev python3 python3-matplotlib \
 	python3-yaml libopenblas0-serial ompl-demos libglpk-dev \
-	openmpi-bin libopenmpi-dev sqlite3
+	openmpi-bin libopenmpi-dev sqlite3 libjs-three chromium nodejs
 
 .PHONY: all deps configure build demo test results clean
 

@@ -12,9 +12,11 @@ include(GNUInstallDirs)
 set(FORMATION_VIEWER_INSTALL_SUBDIR ${CMAKE_INSTALL_DATADIR}/ompl_formation/viewer CACHE INTERNAL
   "Install directory of the viewer template, relative to the prefix (cmake/FormationInstall.cmake)")
 
-add_library(formation_viewer STATIC ${CMAKE_CURRENT_LIST_DIR}/viewer/src/ViewerPage.cpp)
+add_library(formation_viewer STATIC
+  ${CMAKE_CURRENT_LIST_DIR}/viewer/src/JsonValue.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/viewer/src/ViewerPage.cpp)
 target_include_directories(formation_viewer PUBLIC ${CMAKE_CURRENT_LIST_DIR})
-target_link_libraries(formation_viewer PUBLIC formation_app_support PRIVATE yaml-cpp)
+target_link_libraries(formation_viewer PUBLIC formation_app_support)
 target_compile_definitions(formation_viewer PRIVATE
   FORMATION_VIEWER_SOURCE_DIR="${CMAKE_CURRENT_LIST_DIR}/viewer/template"
   FORMATION_VIEWER_INSTALL_SUBDIR="${FORMATION_VIEWER_INSTALL_SUBDIR}"

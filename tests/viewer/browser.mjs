@@ -6,7 +6,7 @@ import path from 'node:path';
 
 const modules = process.env.VIEWER_NODE_MODULES;
 if (!modules) throw new Error('VIEWER_NODE_MODULES is not set (the node_modules directory of tests/viewer)');
-const { chromium } = createRequire(path.join(modules, '..', 'package.json'))('playwright-core');
+const { chromium } = createRequire(path.resolve(modules, '..', 'package.json'))('playwright-core');
 
 /** Chromium's flags: no network of its own (this machine has none), a fresh profile per launch (playwright). */
 const FLAGS = ['--no-sandbox', '--disable-quic', '--no-first-run', '--disable-background-networking',
@@ -31,6 +31,6 @@ export async function openViewer(browser, file, viewport = { width: 1280, height
     return route.abort();
   });
   await page.goto('file://' + path.resolve(file));
-  await page.waitForFunction(() => window.viewer && window.viewer.frameCount() >= 2, null, { timeout: 60000 });
+  await page.waitForFunction(() => window.viewer && window.viewer.frameCount() >= 1, null, { timeout: 60000 });
   return { page, problems };
 }

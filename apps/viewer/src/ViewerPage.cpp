@@ -1,12 +1,11 @@
 #include "viewer/ViewerPage.h"
 
 #include "support/PathWriter.h"
+#include "viewer/JsonValue.h"
 
 #include "ompl_formation/spaces/AtomicFile.h"
 #include "ompl_formation/spaces/JsonWriter.h"
 #include "ompl_formation/spaces/ProblemFile.h"
-
-#include <yaml-cpp/yaml.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -44,6 +43,31 @@ namespace ompl_formation::apps
                 else
                     out += c;
             return out;
+        }
+
+        /** Drops from trajectory.json what the page does not draw and can recompute (docs/viewer.md): the
+            spacecraft's rates, inputs and inertia, the pointing constraints' per-point vectors, and the
+            collision margins where the file has the radius and safety fraction to recompute them from the
+            positions (||r_i - r_j|| - R, - R (1 + s)); with 64 spacecraft these are most of the file. */
+        void slim(JsonValue &trajectory)
+        {
+            if (JsonValue *craft = trajectory.find("spacecraft"))
+                for (JsonValue &c : craft->elements())
+                    for (const char *key : {"rate", "force", "torque", "inertia"})
+                        c.erase(key);
+            const bool recompute = trajectory.find("collision_radius") && trajectory.find("safety_margin");
+            if (JsonValue *constraints = trajectory.find("constraints"))
+                for (JsonValue &c : constraints->elements())
+                {
+                    for (const char *key : {"cosine", "vector", "axis"})
+                        c.erase(key);
+                    const JsonValue *kind = c.find("kind");
+                    if (recompute && kind && kind->string() == "collision")
+                    {
+                        c.erase("true_margin");
+                        c.erase("safe_margin");
+                    }
+                }
         }
 
         /** The text of a JavaScript library to inline; refuses one that would end its script element. */
@@ -136,37 +160,43 @@ namespace ompl_formation::apps
     {
         const fs::path dir(resultDir);
         std::vector<std::string> notes;
-        std::ostringstream data;
-        data << "{\"format\": \"ompl_formation view 1\"";
+        std::string data = "{\"format\": \"ompl_formation view 1\"";
+        std::string scenarioFile = scenarioFile_, scenarioName;
         bool haveMotion = false;
         for (const char *name : {"summary", "trajectory", "path"})
         {
             const fs::path file = dir / (std::string(name) + ".json");
-            data << ",\n\"" << name << "\": ";
-            if (fs::exists(file))
+            data += ",\n\"" + std::string(name) + "\": ";
+            if (!fs::exists(file))
             {
-                data << scriptSafe(readText(file));
-                haveMotion = haveMotion || std::string(name) != "summary";
+                data += "null";
+                continue;
+            }
+            const std::string text = readText(file);
+            JsonValue json = JsonValue::parse(text, file.string());
+            if (json.type() != JsonValue::Type::Object)
+                throw std::runtime_error(file.string() + ": expected a JSON object");
+            if (std::string(name) == "summary")
+            {
+                if (const JsonValue *f = json.find("scenario_file"); f && scenarioFile.empty())
+                    scenarioFile = f->string();
+                if (const JsonValue *n = json.find("scenario"))
+                    scenarioName = n->string();
             }
             else
-                data << "null";
+                haveMotion = true;
+            if (std::string(name) == "trajectory")
+                slim(json);
+            std::string compact;
+            json.write(compact);
+            data += scriptSafe(compact);
         }
         if (!haveMotion)
             throw std::runtime_error("no trajectory.json or path.json in " + resultDir);
-        std::string scenarioFile = scenarioFile_, scenarioName;
-        if (fs::exists(dir / "summary.json"))
-        {
-            // summary.json is JSON, which yaml-cpp reads as YAML's flow style.
-            const YAML::Node summary = YAML::LoadFile((dir / "summary.json").string());
-            if (scenarioFile.empty() && summary["scenario_file"])
-                scenarioFile = summary["scenario_file"].as<std::string>();
-            if (summary["scenario"])
-                scenarioName = summary["scenario"].as<std::string>();
-        }
-        else
+        if (!fs::exists(dir / "summary.json"))
             notes.push_back("no summary.json in " + resultDir);
         const std::string geometry = scene(scenarioFile, scenarioName, notes);
-        data << ",\n\"scene\": " << (geometry.empty() ? "null" : scriptSafe(geometry));
+        data += ",\n\"scene\": " + (geometry.empty() ? std::string("null") : scriptSafe(geometry));
         std::ostringstream noteList;
         {
             JsonWriter json(noteList);
@@ -175,7 +205,7 @@ namespace ompl_formation::apps
                 json.value(n);
             json.endArray();
         }
-        data << ",\n\"notes\": " << scriptSafe(noteList.str()) << "}";
+        data += ",\n\"notes\": " + scriptSafe(noteList.str()) + "}";
 
         const fs::path templates(templateDir_), three(threeDir_);
         const fs::path pageFile = templates / "view.html";
@@ -188,7 +218,7 @@ namespace ompl_formation::apps
         substitute(page, "/*@ORBIT_CONTROLS_JS@*/", library(three / "examples/js/controls/OrbitControls.js"),
                    pageFile);
         substitute(page, "/*@VIEWER_JS@*/", library(templates / "viewer.js"), pageFile);
-        substitute(page, "/*@VIEW_DATA@*/", data.str(), pageFile);
+        substitute(page, "/*@VIEW_DATA@*/", data, pageFile);
 
         AtomicFile file(output.empty() ? (dir / "view.html").string() : output);
         file.stream() << page;

@@ -8,6 +8,7 @@
   const errors = [];
   window.addEventListener('error', (e) => errors.push(String(e.message || e)));
 
+  const BACKGROUND = 0x0f1420;
   const COLORS = { safe: 0x2e9d4a, amber: 0xe0a000, violated: 0xd62828, none: 0x8a93a6 };
   const CSS = (hex) => '#' + hex.toString(16).padStart(6, '0');
   const $ = (id) => document.getElementById(id);
@@ -88,11 +89,21 @@
       const index = new Map(m.names.map((n, i) => [n, i]));
       let p = 0;
       (traj.constraints || []).forEach((c) => {
-        const entry = {
-          name: c.name, kind: c.kind, spacecraft: c.spacecraft.map((n) => index.get(n)),
-          real: Float64Array.from(c.true_margin, (v) => first(v, NaN)),
-          safe: Float64Array.from(c.safe_margin, (v) => first(v, NaN)),
-        };
+        const entry = { name: c.name, kind: c.kind, spacecraft: c.spacecraft.map((n) => index.get(n)) };
+        if (c.true_margin) {
+          entry.real = Float64Array.from(c.true_margin, (v) => first(v, NaN));
+          entry.safe = Float64Array.from(c.safe_margin, (v) => first(v, NaN));
+        } else {
+          // Collision margins left out of view.html (docs/viewer.md): ||r_i - r_j|| - R and - R (1 + s).
+          const [a, b] = entry.spacecraft.map((i) => m.positions[i]);
+          entry.real = new Float64Array(m.times.length);
+          entry.safe = new Float64Array(m.times.length);
+          for (let k = 0; k < m.times.length; ++k) {
+            const d = Math.hypot(a[3 * k] - b[3 * k], a[3 * k + 1] - b[3 * k + 1], a[3 * k + 2] - b[3 * k + 2]);
+            entry.real[k] = d - m.radius;
+            entry.safe[k] = d - m.radius * (1 + m.safety);
+          }
+        }
         // Pointing constraints come in the order of the scenario's definitions (FormationConstraintModel).
         if (c.kind === 'pointing') entry.pointing = p++;
         m.constraints.push(entry);
@@ -206,7 +217,7 @@
       along +Y. */
   function coneGeometry(theta, len) {
     const h = Math.max(len * Math.cos(theta), 1e-3 * len);
-    const g = new THREE.ConeGeometry(len * Math.sin(theta), h, 32, 1, true);
+    const g = new THREE.ConeBufferGeometry(len * Math.sin(theta), h, 32, 1, true);
     g.rotateX(Math.PI);
     g.translate(0, h / 2, 0);
     return g;
@@ -236,6 +247,93 @@
     return pts;
   }
 
+  /** Many small meshes drawn as one (SwiftShader's cost is per draw call, and 64 spacecraft with their
+      cones and spheres would be hundreds of calls): every instance has its own template (any
+      BufferGeometry), pose, scale and colour, transformed here on the CPU. */
+  class Batch {
+    constructor(templates, material) {
+      const flat = new Map();
+      this.templates = templates.map((g) => {
+        if (!flat.has(g)) {
+          const f = g.index ? g.toNonIndexed() : g;
+          flat.set(g, { position: f.attributes.position.array, normal: f.attributes.normal.array });
+        }
+        return flat.get(g);
+      });
+      this.offsets = [0];
+      this.templates.forEach((t) => this.offsets.push(this.offsets[this.offsets.length - 1] + t.position.length / 3));
+      const count = this.offsets[this.offsets.length - 1];
+      this.geometry = new THREE.BufferGeometry();
+      for (const name of ['position', 'normal', 'color'])
+        this.geometry.setAttribute(name, new THREE.BufferAttribute(new Float32Array(3 * count), 3));
+      this.mesh = new THREE.Mesh(this.geometry, material);
+      this.mesh.frustumCulled = false;
+      this.colors = new Array(templates.length).fill(-1);
+      this.matrix = new THREE.Matrix4();
+      this.scale = new THREE.Vector3();
+    }
+
+    get count() { return this.templates.length; }
+
+    /** Puts instance i at position p (array), attitude q (THREE.Quaternion), uniform scale. */
+    place(i, p, q, scale) {
+      const e = this.matrix.makeRotationFromQuaternion(q).elements, t = this.templates[i];
+      const pos = this.geometry.attributes.position.array, nor = this.geometry.attributes.normal.array;
+      for (let v = 0, o = 3 * this.offsets[i]; v < t.position.length; v += 3, o += 3) {
+        const x = t.position[v], y = t.position[v + 1], z = t.position[v + 2];
+        pos[o] = p[0] + scale * (e[0] * x + e[4] * y + e[8] * z);
+        pos[o + 1] = p[1] + scale * (e[1] * x + e[5] * y + e[9] * z);
+        pos[o + 2] = p[2] + scale * (e[2] * x + e[6] * y + e[10] * z);
+        const a = t.normal[v], b = t.normal[v + 1], c = t.normal[v + 2];
+        nor[o] = e[0] * a + e[4] * b + e[8] * c;
+        nor[o + 1] = e[1] * a + e[5] * b + e[9] * c;
+        nor[o + 2] = e[2] * a + e[6] * b + e[10] * c;
+      }
+    }
+
+    /** Colours instance i (a hex number). */
+    color(i, hex) {
+      if (this.colors[i] === hex) return;
+      this.colors[i] = hex;
+      const c = new THREE.Color(hex), col = this.geometry.attributes.color.array;
+      for (let o = 3 * this.offsets[i]; o < 3 * this.offsets[i + 1]; o += 3) {
+        col[o] = c.r; col[o + 1] = c.g; col[o + 2] = c.b;
+      }
+      this.geometry.attributes.color.needsUpdate = true;
+    }
+
+    commit() {
+      this.geometry.attributes.position.needsUpdate = true;
+      this.geometry.attributes.normal.needsUpdate = true;
+    }
+
+    /** The instance a raycast face belongs to. */
+    instanceOf(faceIndex) {
+      const v = 3 * faceIndex;
+      let lo = 0, hi = this.count - 1;
+      while (lo < hi) {
+        const mid = (lo + hi + 1) >> 1;
+        if (this.offsets[mid] <= v) lo = mid; else hi = mid - 1;
+      }
+      return lo;
+    }
+  }
+
+  /** A colour \a amount of the way to white. */
+  function lighter(hex, amount) {
+    return new THREE.Color(hex).lerp(new THREE.Color(0xffffff), amount).getHex();
+  }
+
+  /** The WebGL renderer's name (e.g. "ANGLE (..., SwiftShader driver)"), or "" if the browser hides it. */
+  function rendererName() {
+    const gl = document.createElement('canvas').getContext('webgl');
+    const info = gl && gl.getExtension('WEBGL_debug_renderer_info');
+    const name = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
+    const lose = gl && gl.getExtension('WEBGL_lose_context');
+    if (lose) lose.loseContext();
+    return name;
+  }
+
   class Viewer {
     constructor(m) {
       this.m = m;
@@ -256,10 +354,16 @@
       this.initPanel();
       this.initControls();
       this.setTime(this.t);
+      // Frames are drawn while playing and after any change (time, selection, camera, size), not when idle.
+      this.dirty = true;
+      this.controls.addEventListener('change', () => { this.dirty = true; });
       const tick = (now) => {
         this.advance(now);
-        this.renderer.render(this.scene, this.camera);
-        this.frames++;
+        if (this.dirty || this.playing) {
+          this.renderer.render(this.scene, this.camera);
+          this.frames++;
+          this.dirty = false;
+        }
         requestAnimationFrame(tick);
       };
       requestAnimationFrame(tick);
@@ -267,9 +371,12 @@
 
     initRenderer() {
       const box = $('scene');
-      this.renderer = new THREE.WebGLRenderer({ antialias: true });
+      // Multisampling costs a software renderer (SwiftShader, e.g. a headless browser) about half its frame
+      // rate; on a GPU it is free.
+      this.software = /swiftshader|llvmpipe|software/i.test(rendererName());
+      this.renderer = new THREE.WebGLRenderer({ antialias: !this.software, preserveDrawingBuffer: false });
       this.renderer.setPixelRatio(window.devicePixelRatio || 1);
-      this.renderer.setClearColor(0x0f1420);
+      this.renderer.setClearColor(BACKGROUND);
       box.appendChild(this.renderer.domElement);
       const aspect = () => box.clientWidth / Math.max(box.clientHeight, 1);
       if (this.top) {
@@ -282,6 +389,7 @@
       this.controls.enableRotate = !this.top;
       this.controls.screenSpacePanning = true;
       this.resize = () => {
+        this.dirty = true;
         this.renderer.setSize(box.clientWidth, box.clientHeight);
         if (this.top) this.fitTop();
         else {
@@ -316,8 +424,8 @@
         const v = new THREE.Vector3();
         this.m.positions.forEach((p) => { for (let k = 0; k < p.length; k += 3) box.expandByPoint(v.fromArray(p, k)); });
         const sphere = box.getBoundingSphere(new THREE.Sphere());
-        const r = Math.max(sphere.radius + 1.5 * this.unit, 0.05 * this.extent);
-        const d = (1.05 * r) / Math.sin((this.camera.fov * Math.PI) / 360);
+        const r = Math.max(sphere.radius + 0.8 * this.unit, 0.05 * this.extent);
+        const d = (0.95 * r) / Math.sin((this.camera.fov * Math.PI) / 360);
         const dir = new THREE.Vector3(0.55, -0.75, 0.37).normalize();
         this.camera.position.copy(sphere.center).addScaledVector(dir, d);
         this.controls.target.copy(sphere.center);
@@ -336,30 +444,26 @@
         new THREE.LineBasicMaterial({ color: 0x4d5a75 })));
       this.colors = m.names.map((_, i) => spacecraftColor(i, n));
 
-      // Bodies (a box longer along body X), invisible pick spheres, collision spheres of radius R/2 (two
-      // touch at the collision distance R).
-      this.bodies = [];
-      this.pickers = [];
-      this.spheres = [];
-      const bodyGeometry = this.top ? new THREE.CircleGeometry(0.012 * this.extent, 24)
-        : new THREE.BoxGeometry(0.5 * u, 0.3 * u, 0.3 * u);
-      const pickGeometry = new THREE.SphereGeometry(this.top ? 0.03 * this.extent : 0.45 * u, 8, 6);
-      const sphereGeometry = m.radius > 0 ? new THREE.SphereGeometry(m.radius / 2, 16, 10) : null;
-      const sphereMaterial = new THREE.MeshBasicMaterial({ color: 0x9fb4d8, transparent: true, opacity: 0.07, depthWrite: false });
+      // Bodies (a box longer along body X), collision spheres of radius R/2 (two touch at the collision
+      // distance R), each kind one draw call; invisible pick spheres hold every spacecraft's drawn pose.
+      this.anchors = [];
+      const bodyGeometry = this.top ? new THREE.CircleBufferGeometry(0.012 * this.extent, 24)
+        : new THREE.BoxBufferGeometry(0.5 * u, 0.3 * u, 0.3 * u);
+      this.bodies = new Batch(m.names.map(() => bodyGeometry), this.top
+        ? new THREE.MeshBasicMaterial({ vertexColors: THREE.VertexColors })
+        : new THREE.MeshLambertMaterial({ vertexColors: THREE.VertexColors }));
+      this.scene.add(this.bodies.mesh);
+      const sphereGeometry = new THREE.SphereBufferGeometry(m.radius / 2, 14, 9);
+      this.spheres = new Batch(m.radius > 0 && !this.top ? m.names.map(() => sphereGeometry) : [],
+        new THREE.MeshBasicMaterial({ vertexColors: THREE.VertexColors, transparent: true, opacity: 0.08, depthWrite: false }));
+      for (let i = 0; i < this.spheres.count; ++i) this.spheres.color(i, 0x9fb4d8);
+      this.scene.add(this.spheres.mesh);
+      const pickGeometry = new THREE.SphereBufferGeometry(this.top ? 0.03 * this.extent : 0.45 * u, 8, 6);
       for (let i = 0; i < n; ++i) {
-        const body = new THREE.Mesh(bodyGeometry, new THREE.MeshLambertMaterial({ color: this.colors[i], emissive: 0x000000 }));
-        body.userData = { pick: { type: 'spacecraft', index: i } };
-        this.scene.add(body);
-        this.bodies.push(body);
-        const picker = new THREE.Mesh(pickGeometry, new THREE.MeshBasicMaterial({ visible: false }));
-        picker.userData = body.userData;
-        this.scene.add(picker);
-        this.pickers.push(picker);
-        if (sphereGeometry) {
-          const sphere = new THREE.Mesh(sphereGeometry, sphereMaterial);
-          this.scene.add(sphere);
-          this.spheres.push(sphere);
-        }
+        const anchor = new THREE.Mesh(pickGeometry, new THREE.MeshBasicMaterial({ visible: false }));
+        anchor.userData = { pick: { type: 'spacecraft', index: i } };
+        this.scene.add(anchor);
+        this.anchors.push(anchor);
       }
       // Body axes X, Y, Z (red, green, blue) of every spacecraft in one draw call.
       this.axes = lineSegments(3 * n, new THREE.LineBasicMaterial({ vertexColors: THREE.VertexColors }));
@@ -371,25 +475,40 @@
         });
       if (!this.top) this.scene.add(this.axes);
 
-      // Trails: the whole motion faint, the part flown so far bright.
-      this.trails = new THREE.Group();
-      this.flown = [];
-      const sub = m.velocities ? 4 : 1;
-      this.trailSub = sub;
-      const tmp = [0, 0, 0];
-      for (let i = 0; i < n; ++i) {
-        const pts = new Float32Array(3 * ((m.times.length - 1) * sub + 1));
-        let j = 0;
-        for (let k = 0; k < m.times.length - 1; ++k)
-          for (let s = 0; s < sub; ++s) pts.set(positionAt(m, i, k, s / sub, tmp), 3 * j++);
-        pts.set(positionAt(m, i, m.times.length - 1, 0, tmp), 3 * j);
-        for (const faint of [true, false]) {
-          const g = new THREE.BufferGeometry();
-          g.setAttribute('position', new THREE.BufferAttribute(faint ? pts : pts.slice(), 3));
-          const line = new THREE.Line(g, new THREE.LineBasicMaterial({ color: this.colors[i], transparent: faint, opacity: faint ? 0.3 : 1 }));
-          this.trails.add(line);
-          if (!faint) this.flown.push(line);
+      // Trails: the whole motion faint, the part flown so far bright; segments ordered by time, then
+      // spacecraft, so that the flown part of all of them is one range of one draw call.
+      // Samples evenly spaced in step index: four per step on the curved zoh motion, at most about 8000
+      // points in all (lines are what a software renderer draws slowest).
+      const steps = m.times.length - 1;
+      const samples = Math.max(2, Math.min((m.velocities ? 4 : 1) * steps + 1, Math.floor(8000 / n) + 1));
+      this.trailSamplesPerStep = (samples - 1) / Math.max(steps, 1);
+      const pts = m.names.map((_, i) => {
+        const out = new Float64Array(3 * samples), tmp = [0, 0, 0];
+        for (let j = 0; j < samples; ++j) {
+          const u = (j * steps) / (samples - 1), k = Math.min(Math.floor(u), Math.max(steps - 1, 0));
+          out.set(positionAt(m, i, k, steps > 0 ? u - k : 0, tmp), 3 * j);
         }
+        return out;
+      });
+      const segments = Math.max(samples - 1, 1) * n;
+      const tp = new Float32Array(6 * segments), tc = new Float32Array(6 * segments);
+      for (let j = 0; j + 1 < samples; ++j)
+        for (let i = 0; i < n; ++i) {
+          const o = 6 * (j * n + i), c = this.colors[i];
+          tp.set(pts[i].subarray(3 * j, 3 * j + 6), o);
+          tc.set([c.r, c.g, c.b, c.r, c.g, c.b], o);
+        }
+      // The faint copy is opaque, its colours mixed with the background: blending costs a software renderer.
+      const background = new THREE.Color(BACKGROUND), faintColors = tc.map((v, k) => 0.3 * v + 0.7 * background.toArray()[k % 3]);
+      const position = new THREE.BufferAttribute(tp, 3);
+      this.trails = new THREE.Group();
+      for (const faint of [true, false]) {
+        const g = new THREE.BufferGeometry();
+        g.setAttribute('position', position);
+        g.setAttribute('color', new THREE.BufferAttribute(faint ? faintColors : tc, 3));
+        const line = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ vertexColors: THREE.VertexColors }));
+        this.trails.add(line);
+        if (!faint) this.flown = line;
       }
       this.scene.add(this.trails);
 
@@ -406,7 +525,7 @@
         g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(pos.map((v, k) => (k % 3 === 2 && this.top ? 0 : v))), 3));
         g.setAttribute('color', new THREE.BufferAttribute(new Float32Array(col), 3));
         this.plan = new THREE.LineSegments(g, new THREE.LineDashedMaterial({
-          vertexColors: THREE.VertexColors, dashSize: 0.012 * this.extent, gapSize: 0.008 * this.extent, transparent: true, opacity: 0.8,
+          vertexColors: THREE.VertexColors, dashSize: 0.012 * this.extent, gapSize: 0.008 * this.extent,
         }));
         this.plan.computeLineDistances();
         this.scene.add(this.plan);
@@ -414,23 +533,21 @@
 
       // Pointing constraints: a cone about the sun (absolute) or the line of sight to the partner
       // (relative) on the owner, and the instrument's body vector, coloured by the margin.
-      this.cones = [];
       const pointingConstraints = m.constraints.filter((c) => c.pointing !== undefined);
       this.vectors = lineSegments(Math.max(pointingConstraints.length, 1), new THREE.LineBasicMaterial({ vertexColors: THREE.VertexColors }));
       this.vectors.geometry.setDrawRange(0, 2 * pointingConstraints.length);
       this.scene.add(this.vectors);
-      pointingConstraints.forEach((c) => {
+      this.coneInfo = pointingConstraints.map((c) => {
         const def = m.pointing[c.pointing];
-        let theta = (def.angle_deg * Math.PI) / 180;
+        const theta = (def.angle_deg * Math.PI) / 180;
         // A cone wider than a hemisphere is the narrower one about the opposite axis.
         const flip = theta > Math.PI / 2;
-        if (flip) theta = Math.PI - theta;
-        const material = new THREE.MeshBasicMaterial({ color: COLORS.safe, transparent: true, opacity: 0.3, side: THREE.DoubleSide, depthWrite: false });
-        const mesh = new THREE.Mesh(coneGeometry(Math.max(theta, 0.01), 0.9 * u), material);
-        mesh.userData = { pick: { type: 'constraint', index: m.constraints.indexOf(c) }, constraint: c, def, flip };
-        this.scene.add(mesh);
-        this.cones.push(mesh);
+        return { constraint: m.constraints.indexOf(c), def, flip, theta: Math.max(flip ? Math.PI - theta : theta, 0.01) };
       });
+      this.cones = new Batch(this.coneInfo.map((c) => coneGeometry(c.theta, 0.9 * u)),
+        new THREE.MeshBasicMaterial({ vertexColors: THREE.VertexColors, transparent: true, opacity: 0.32, side: THREE.DoubleSide, depthWrite: false }));
+      this.cones.mesh.userData = { batch: 'cones' };
+      this.scene.add(this.cones.mesh);
 
       // Lines between pairs closer than 1.5 R.
       this.pairs = lineSegments((n * (n - 1)) / 2, new THREE.LineBasicMaterial({ vertexColors: THREE.VertexColors }));
@@ -465,24 +582,27 @@
       const axes = this.axes.geometry.attributes.position.array;
       this.positions = [];
       this.quaternions = [];
+      const lit = new Set(this.selectedSpacecraft());
       for (let i = 0; i < n; ++i) {
         positionAt(m, i, k, s, p);
         attitudeAt(m, i, k, s, q);
         this.positions.push(p.slice());
         this.quaternions.push(q.clone());
-        const b = this.bodies[i];
-        b.position.set(p[0], p[1], p[2]);
-        b.quaternion.copy(q);
-        this.pickers[i].position.copy(b.position);
-        if (this.spheres[i]) this.spheres[i].position.copy(b.position);
+        const anchor = this.anchors[i];
+        anchor.position.set(p[0], p[1], p[2]);
+        anchor.quaternion.copy(q);
+        this.bodies.place(i, p, q, lit.has(i) ? 1.3 : 1);
+        if (i < this.spheres.count) this.spheres.place(i, p, q, 1);
         for (let a = 0; a < 3; ++a) {
           v.set(a === 0 ? 1 : 0, a === 1 ? 1 : 0, a === 2 ? 1 : 0).applyQuaternion(q).multiplyScalar(0.8 * u);
           axes.set([p[0], p[1], p[2], p[0] + v.x, p[1] + v.y, p[2] + v.z], 18 * i + 6 * a);
         }
       }
       this.axes.geometry.attributes.position.needsUpdate = true;
-      const upTo = k * this.trailSub + Math.round(s * this.trailSub) + 1;
-      this.flown.forEach((line) => line.geometry.setDrawRange(0, upTo));
+      this.bodies.commit();
+      this.spheres.commit();
+      const upTo = Math.floor((k + s) * this.trailSamplesPerStep + 1e-9);
+      this.flown.geometry.setDrawRange(0, 2 * n * upTo);
 
       this.margins = m.constraints.map((c) => [seriesAt(c.real, k, s), seriesAt(c.safe, k, s)]);
       this.updateCones();
@@ -498,25 +618,23 @@
         : `${m.timeLabel} ${this.t.toFixed(m.timeLabel === 'waypoint' ? 2 : 3)} of ${t1.toFixed(3)} ${m.timeUnit}`;
       $('clock').textContent = label + ` (step ${k + Math.round(s)})`;
       this.drawMarker();
+      this.dirty = true;
     }
 
     updateCones() {
       const m = this.m, u = this.unit;
       const vec = this.vectors.geometry.attributes.position.array, col = this.vectors.geometry.attributes.color.array;
-      const axis = new THREE.Vector3(), y = new THREE.Vector3(), yUp = new THREE.Vector3(0, 1, 0);
-      this.cones.forEach((cone, j) => {
-        const { constraint: c, def, flip } = cone.userData;
+      const axis = new THREE.Vector3(), y = new THREE.Vector3(), yUp = new THREE.Vector3(0, 1, 0), turn = new THREE.Quaternion();
+      this.coneInfo.forEach(({ constraint, def, flip }, j) => {
         const i = def.spacecraft, p = this.positions[i];
         if (def.inertial_vector) axis.fromArray(def.inertial_vector);
         else axis.fromArray(this.positions[def.target]).sub(new THREE.Vector3().fromArray(p));
         axis.normalize();
         if (flip) axis.negate();
-        cone.position.fromArray(p);
-        cone.quaternion.setFromUnitVectors(yUp, axis);
-        const state = marginState(...this.margins[m.constraints.indexOf(c)]);
-        const selected = this.isSelected('constraint', m.constraints.indexOf(c));
-        cone.material.color.setHex(COLORS[state]);
-        cone.material.opacity = selected ? 0.6 : 0.3;
+        const state = marginState(...this.margins[constraint]);
+        const selected = this.isSelected('constraint', constraint);
+        this.cones.place(j, p, turn.setFromUnitVectors(yUp, axis), 1);
+        this.cones.color(j, selected ? lighter(COLORS[state], 0.55) : COLORS[state]);
         y.fromArray(def.body_vector).applyQuaternion(this.quaternions[i]).multiplyScalar(1.25 * u);
         vec.set([p[0], p[1], p[2], p[0] + y.x, p[1] + y.y, p[2] + y.z], 6 * j);
         const color = new THREE.Color(selected ? 0xffffff : COLORS[state]);
@@ -524,6 +642,7 @@
       });
       this.vectors.geometry.attributes.position.needsUpdate = true;
       this.vectors.geometry.attributes.color.needsUpdate = true;
+      this.cones.commit();
     }
 
     updatePairs() {
@@ -566,10 +685,7 @@
 
     updateHighlight() {
       const lit = new Set(this.selectedSpacecraft());
-      this.bodies.forEach((b, i) => {
-        b.material.emissive.setHex(lit.has(i) ? 0x555555 : 0x000000);
-        b.scale.setScalar(lit.has(i) ? 1.3 : 1);
-      });
+      for (let i = 0; i < this.bodies.count; ++i) this.bodies.color(i, lit.has(i) ? lighter(this.colors[i].getHex(), 0.45) : this.colors[i].getHex());
       const box = $('selection');
       const s = this.selected;
       if (!s) {
@@ -652,8 +768,18 @@
       this.drawPlot();
     }
 
-    /** Plot rectangles of the groups, in CSS pixels. */
+    /** Plot rectangles of the groups, in CSS pixels, with their margin ranges (cached until a resize). */
     layout() {
+      const box = $('plot-box');
+      const key = `${box.clientWidth}x${box.clientHeight}`;
+      if (this.layoutKey !== key) {
+        this.layoutKey = key;
+        this.rects = this.computeLayout();
+      }
+      return this.rects;
+    }
+
+    computeLayout() {
       const box = $('plot-box'), w = box.clientWidth, h = box.clientHeight;
       const g = Math.max(this.groups.length, 1), gap = 20, left = 46, right = 8, top = 14;
       const each = (h - top - 18 - gap * (g - 1)) / g;
@@ -786,9 +912,12 @@
       const select = $('speed');
       speeds.forEach((v) => select.add(new Option(`\u00d7${v}`, String(v), false, v === this.speed)));
       select.addEventListener('change', () => { this.speed = Number(select.value); });
-      const show = (id, objects) => $(id).addEventListener('change', (e) => objects().forEach((o) => { o.visible = e.target.checked; }));
-      show('show-cones', () => [...this.cones, this.vectors]);
-      show('show-spheres', () => [...this.spheres, this.pairs]);
+      const show = (id, objects) => $(id).addEventListener('change', (e) => {
+        objects().forEach((o) => { o.visible = e.target.checked; });
+        this.dirty = true;
+      });
+      show('show-cones', () => [this.cones.mesh, this.vectors]);
+      show('show-spheres', () => [this.spheres.mesh, this.pairs]);
       show('show-trails', () => [this.trails]);
       show('show-plan', () => (this.plan ? [this.plan] : []));
       window.addEventListener('keydown', (e) => {
@@ -810,11 +939,14 @@
       const r = this.renderer.domElement.getBoundingClientRect();
       const ndc = new THREE.Vector2(((e.clientX - r.left) / r.width) * 2 - 1, -((e.clientY - r.top) / r.height) * 2 + 1);
       this.raycaster.setFromCamera(ndc, this.camera);
-      const targets = [...this.pickers, ...this.cones.filter((c) => c.visible), ...this.ellipses];
+      this.cones.geometry.computeBoundingSphere();
+      const targets = [...this.anchors, ...(this.cones.mesh.visible ? [this.cones.mesh] : []), ...this.ellipses];
+      const what = (h) => (h.object === this.cones.mesh ? { type: 'constraint', index: this.coneInfo[this.cones.instanceOf(h.faceIndex)].constraint } : h.object.userData.pick);
+      // A spacecraft wins over a cone in front of it: the cones sit on the spacecraft.
       const hit = this.raycaster.intersectObjects(targets, false)
-        .sort((a, b) => (a.object.userData.pick.type === 'spacecraft' ? 0 : 1) - (b.object.userData.pick.type === 'spacecraft' ? 0 : 1) || a.distance - b.distance)[0];
+        .sort((a, b) => (what(a).type === 'spacecraft' ? 0 : 1) - (what(b).type === 'spacecraft' ? 0 : 1) || a.distance - b.distance)[0];
       if (!hit) { this.select(null, -1); return; }
-      const p = hit.object.userData.pick;
+      const p = what(hit);
       this.select(this.isSelected(p.type, p.index) ? null : p.type, p.index);
     }
 
@@ -892,12 +1024,12 @@
     /** Places everything at time t (clamped to the motion) at once. */
     setTime: (t) => viewer.setTime(t),
     /** The drawn spacecraft centres [[x, y, z], ...] and attitudes [[x, y, z, w], ...]. */
-    spacecraftPositions: () => viewer.bodies.map((b) => [b.position.x, b.position.y, b.position.z]),
-    spacecraftAttitudes: () => viewer.bodies.map((b) => [b.quaternion.x, b.quaternion.y, b.quaternion.z, b.quaternion.w]),
+    spacecraftPositions: () => viewer.anchors.map((b) => [b.position.x, b.position.y, b.position.z]),
+    spacecraftAttitudes: () => viewer.anchors.map((b) => [b.quaternion.x, b.quaternion.y, b.quaternion.z, b.quaternion.w]),
     names: () => viewer.m.names.slice(),
     /** Where spacecraft i is drawn on the page, [x, y] in CSS pixels (for clicks). */
     screenPosition: (i) => {
-      const v = viewer.bodies[i].position.clone().project(viewer.camera), r = viewer.renderer.domElement.getBoundingClientRect();
+      const v = viewer.anchors[i].position.clone().project(viewer.camera), r = viewer.renderer.domElement.getBoundingClientRect();
       return [r.left + ((v.x + 1) / 2) * r.width, r.top + ((1 - v.y) / 2) * r.height];
     },
     /** What the result files lacked (also listed in the page). */
@@ -905,8 +1037,8 @@
     /** The drawn workspace box, collision radius and safety fraction. */
     geometry: () => ({ workspace: viewer.m.workspace, collisionRadius: viewer.m.radius, safetyMargin: viewer.m.safety }),
     /** Counts of what is drawn: cones, constraints, close pairs, ellipses. */
-    counts: () => ({ spacecraft: viewer.bodies.length, cones: viewer.cones.length, constraints: viewer.m.constraints.length,
-      closePairs: viewer.closePairs || 0, ellipses: viewer.ellipses.length, spheres: viewer.spheres.length }),
+    counts: () => ({ spacecraft: viewer.anchors.length, cones: viewer.cones.count, constraints: viewer.m.constraints.length,
+      closePairs: viewer.closePairs || 0, ellipses: viewer.ellipses.length, spheres: viewer.spheres.count }),
     /** Margin states of the constraints at the current time ('safe' | 'amber' | 'violated'). */
     marginStates: () => viewer.margins.map((x) => marginState(...x)),
     select: (type, index) => viewer.select(type, index),
