@@ -114,6 +114,9 @@ TEST_CASE("formation-plan solves the default scenario and the written path re-ve
     CHECK(summary.find("\"trajectory_feasible\": true") != std::string::npos);
     CHECK(fs::exists(dir / "trajectory.csv"));
     CHECK(fs::exists(dir / "trajectory.json"));
+    // And the viewer of them all (docs/viewer.md; tests/viewer drives it in a browser).
+    CHECK(fs::exists(dir / "view.html"));
+    CHECK(r.err.find("wrote " + dir.string() + "/view.html") != std::string::npos);
 
     const FormationSetup setup(ScenarioLoader::load(scenarioPath("coupled_maneuver")));
     const auto path = readPath(setup, dir / "path.csv");
@@ -239,4 +242,23 @@ TEST_CASE("formation-plan keeps the verified path's summary when no trajectory p
     CHECK(summary.find("\"path_length\": null") == std::string::npos);
     CHECK(summary.find("\"trajectory_feasible\": false") != std::string::npos);
     CHECK(summary.find("\"dynamics\": \"zoh\"") != std::string::npos);
+}
+
+TEST_CASE("formation-plan on a plane file writes its geometry and margins into path.json", "[apps]")
+{
+    const fs::path dir = freshDir("plane");
+    const Run r = run(scenarioPath("narrow_passage_2d") + " --seed 1 --out " + dir.string(), dir);
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const std::string path = readText(dir / "path.json");
+    // narrow_passage_2d.yaml's workspace, safety fraction and two ellipses (seed 3.3, Fig. 3.1(b)).
+    for (const char *key : {"\"lower\": [-0.2, -0.2]", "\"upper\": [1.2, 1.2]", "\"safety_margin\": 0.02",
+                            "\"center\": [0.2, 0.44]", "\"axes\": [0.5, 0.05]", "\"center\": [0.8, 0.56]"})
+        CHECK(path.find(key) != std::string::npos);
+    std::size_t margins = 0;
+    for (auto at = path.find("\"true_margin\""); at != std::string::npos;
+         at = path.find("\"true_margin\"", at + 1))
+        ++margins;
+    CHECK(margins == 2);  // one series per ellipse
+    CHECK(fs::exists(dir / "view.html"));
 }

@@ -47,7 +47,10 @@ TEST_CASE("TrajectoryWriter writes whole files, or none", "[smoothing]")
     const std::string text = json.str();
     for (const char *key : {"\"format\": \"ompl_formation trajectory 1\"", "\"time_step\": 1",
                             "\"num_steps\": 45", "\"name\": \"sc1\"", "\"name\": \"sun_avoidance\"",
-                            "\"true_margin\"", "\"fallback\": \"quote \\\" and backslash \\\\\""})
+                            "\"true_margin\"", "\"fallback\": \"quote \\\" and backslash \\\\\"",
+                            // The scenario's geometry, for the viewer (docs/viewer.md).
+                            "\"lower\": [-12, -12, -12]", "\"upper\": [12, 12, 12]",
+                            "\"collision_radius\": 0", "\"safety_margin\": 0.02"})
         CHECK(text.find(key) != std::string::npos);
     CHECK(!std::filesystem::exists(dir / "trajectory.json.partial"));
 

@@ -93,11 +93,11 @@ namespace ompl_formation::apps
                     else
                         v.elements_.push_back(value(depth + 1));
                     const char next = peek();
-                    ++at_;
-                    if (next == (object ? '}' : ']'))
-                        return v;
-                    if (next != ',')
+                    if (next != ',' && next != (object ? '}' : ']'))
                         fail("expected ',' or a closing bracket");
+                    ++at_;
+                    if (next != ',')
+                        return v;
                 }
             }
             if (c == '"')
