@@ -20,3 +20,15 @@ message(STATUS "${out}")
 if(NOT rc EQUAL 0 OR NOT out MATCHES "solved 1")
   message(FATAL_ERROR "the consumer did not solve: ${rc}")
 endif()
+
+# The installed programs find the installed viewer template (share/ompl_formation/viewer) and write
+# view.html beside a result.
+execute_process(COMMAND ${prefix}/bin/formation-view --help RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "${prefix}/share/ompl_formation/viewer")
+  message(FATAL_ERROR "the installed formation-view does not use the installed template: ${rc}\n${out}")
+endif()
+execute_process(COMMAND ${prefix}/bin/formation-plan ${SCENARIO} --smoother none --quiet --out ${WORK_DIR}/result
+  RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${WORK_DIR}/result/view.html)
+  message(FATAL_ERROR "the installed formation-plan wrote no view.html: ${rc}\n${err}")
+endif()
