@@ -789,19 +789,30 @@
         for (const k of list) for (const v of m.constraints[k].real) if (Number.isFinite(v)) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
         if (grp.kind === 'collision' && m.radius > 0) hi = Math.min(hi, 2 * m.radius);
         if (!(hi > lo)) hi = lo + 1;
-        const pad = 0.05 * (hi - lo);
-        return { grp, x: left, y: top + j * (each + gap), w: w - left - right, h: each, lo: lo - pad, hi: hi + pad };
+        const pad = 0.05 * (hi - lo), t0 = m.times[0], t1 = m.times[m.times.length - 1];
+        const r = { grp, x: left, y: top + j * (each + gap), w: w - left - right, h: each, lo: lo - pad, hi: hi + pad };
+        // Page pixels of a time and of a margin (clamped to the plot).
+        r.X = (t) => r.x + ((t - t0) / Math.max(t1 - t0, 1e-12)) * r.w;
+        r.Y = (v) => r.y + r.h - ((Math.min(Math.max(v, r.lo), r.hi) - r.lo) / (r.hi - r.lo)) * r.h;
+        return r;
       });
     }
 
-    drawPlot() {
-      const canvas = $('plot'), box = $('plot-box'), dpr = window.devicePixelRatio || 1;
-      canvas.width = box.clientWidth * dpr;
-      canvas.height = box.clientHeight * dpr;
+    /** The cleared 2D context of one of the panel's stacked canvases, sized to the plot box. */
+    canvas(id) {
+      const canvas = $(id), box = $('plot-box'), dpr = window.devicePixelRatio || 1;
+      if (canvas.width !== Math.round(box.clientWidth * dpr) || canvas.height !== Math.round(box.clientHeight * dpr)) {
+        canvas.width = Math.round(box.clientWidth * dpr);
+        canvas.height = Math.round(box.clientHeight * dpr);
+      }
       const ctx = canvas.getContext('2d');
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       ctx.clearRect(0, 0, box.clientWidth, box.clientHeight);
-      const m = this.m, t0 = m.times[0], t1 = m.times[m.times.length - 1];
+      return ctx;
+    }
+
+    drawPlot() {
+      const ctx = this.canvas('plot'), box = $('plot-box'), m = this.m;
       if (!this.groups.length) {
         ctx.fillStyle = '#6b7385';
         ctx.fillText('no constraint margins in these result files', 10, 20);
@@ -809,8 +820,7 @@
       }
       const lit = new Set(this.selectedSpacecraft());
       for (const r of this.layout()) {
-        const X = (t) => r.x + ((t - t0) / Math.max(t1 - t0, 1e-12)) * r.w;
-        const Y = (v) => r.y + r.h - ((Math.min(Math.max(v, r.lo), r.hi) - r.lo) / (r.hi - r.lo)) * r.h;
+        const { X, Y } = r;
         ctx.strokeStyle = '#c9ced8';
         ctx.strokeRect(r.x, r.y, r.w, r.h);
         ctx.fillStyle = '#1d2330';
@@ -858,18 +868,10 @@
     }
 
     drawMarker() {
-      const canvas = $('plot-marker'), box = $('plot-box'), dpr = window.devicePixelRatio || 1;
-      if (canvas.width !== Math.round(box.clientWidth * dpr) || canvas.height !== Math.round(box.clientHeight * dpr)) {
-        canvas.width = box.clientWidth * dpr;
-        canvas.height = box.clientHeight * dpr;
-      }
-      const ctx = canvas.getContext('2d');
-      ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-      ctx.clearRect(0, 0, box.clientWidth, box.clientHeight);
-      const m = this.m, t0 = m.times[0], t1 = m.times[m.times.length - 1];
+      const ctx = this.canvas('plot-marker');
       ctx.strokeStyle = '#111';
       for (const r of this.layout()) {
-        const x = r.x + ((this.t - t0) / Math.max(t1 - t0, 1e-12)) * r.w;
+        const x = r.X(this.t);
         ctx.beginPath(); ctx.moveTo(x, r.y); ctx.lineTo(x, r.y + r.h); ctx.stroke();
       }
     }
@@ -883,8 +885,7 @@
         const [k, s] = locate(m.times, t0 + ((px - r.x) / r.w) * (t1 - t0));
         let best = -1, bestD = 8;
         for (const c of r.grp.list) {
-          const v = seriesAt(m.constraints[c].real, k, s);
-          const y = r.y + r.h - ((Math.min(Math.max(v, r.lo), r.hi) - r.lo) / (r.hi - r.lo)) * r.h;
+          const y = r.Y(seriesAt(m.constraints[c].real, k, s));
           if (Math.abs(y - py) < bestD) { bestD = Math.abs(y - py); best = c; }
         }
         this.select(best >= 0 ? 'constraint' : null, best);
