@@ -1,6 +1,6 @@
 // A PNG of view.html at a chosen time, from Debian's headless chromium (the README's figure):
 //   VIEWER_NODE_MODULES=build/tests/viewer/node_modules \
-//     node scripts/viewer_screenshot.mjs DIR/view.html OUT.png [--time T] [--select spacecraft:I|constraint:I]
+//     node scripts/viewer_screenshot.mjs DIR/view.html OUT.png [--time T] [--select spacecraft:I|constraint:I] [--zoom STEPS]
 // playwright-core comes from tests/viewer (ctest's viewer_npm_ci installs it into build/tests/viewer).
 import { launch, openViewer } from '../tests/viewer/browser.mjs';
 
@@ -9,10 +9,10 @@ const option = (name) => {
   const at = args.indexOf(name);
   return at >= 0 ? args.splice(at, 2)[1] : undefined;
 };
-const time = option('--time'), select = option('--select');
+const time = option('--time'), select = option('--select'), zoom = option('--zoom');
 const [file, png] = args;
 if (!file || !png) {
-  console.error('usage: node scripts/viewer_screenshot.mjs VIEW.html OUT.png [--time T] [--select KIND:INDEX]');
+  console.error('usage: node scripts/viewer_screenshot.mjs VIEW.html OUT.png [--time T] [--select KIND:INDEX] [--zoom STEPS]');
   process.exit(2);
 }
 const browser = await launch();
@@ -22,6 +22,12 @@ try {
   if (select) {
     const [kind, index] = select.split(':');
     await page.evaluate(([k, i]) => window.viewer.select(k, i), [kind, Number(index)]);
+  }
+  if (zoom) {
+    // Mouse-wheel steps over the 3D view, as a user would zoom (negative: closer).
+    const box = await page.locator('#scene canvas').boundingBox();
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    for (let k = 0; k < Math.abs(Number(zoom)); ++k) await page.mouse.wheel(0, Math.sign(Number(zoom)) * 100);
   }
   await page.waitForTimeout(300);
   await page.screenshot({ path: png });

@@ -1,9 +1,9 @@
 #ifndef OMPL_FORMATION_APPS_SUPPORT_PATH_WRITER_
 #define OMPL_FORMATION_APPS_SUPPORT_PATH_WRITER_
 
+#include "ompl_formation/common/JsonWriter.h"
 #include "ompl_formation/spaces/ConstrainedSetup.h"
 #include "ompl_formation/spaces/FormationSetup.h"
-#include "ompl_formation/spaces/JsonWriter.h"
 #include "ompl_formation/spaces/PlaneScenario.h"
 
 #include <string>

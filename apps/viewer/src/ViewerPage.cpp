@@ -3,8 +3,8 @@
 #include "support/PathWriter.h"
 #include "viewer/JsonValue.h"
 
-#include "ompl_formation/spaces/AtomicFile.h"
-#include "ompl_formation/spaces/JsonWriter.h"
+#include "ompl_formation/common/AtomicFile.h"
+#include "ompl_formation/common/JsonWriter.h"
 #include "ompl_formation/spaces/ProblemFile.h"
 
 #include <cstdlib>
