@@ -24,7 +24,8 @@ endif()
 # The installed programs find the installed viewer template (share/ompl_formation/viewer) and write
 # view.html beside a result.
 execute_process(COMMAND ${prefix}/bin/formation-view --help RESULT_VARIABLE rc OUTPUT_VARIABLE out)
-if(NOT rc EQUAL 0 OR NOT out MATCHES "${prefix}/share/ompl_formation/viewer")
+string(REGEX REPLACE "[ \n]+" "" flat "${out}")  # the help wraps long defaults
+if(NOT rc EQUAL 0 OR NOT flat MATCHES "${prefix}/share/ompl_formation/viewer")
   message(FATAL_ERROR "the installed formation-view does not use the installed template: ${rc}\n${out}")
 endif()
 execute_process(COMMAND ${prefix}/bin/formation-plan ${SCENARIO} --smoother none --quiet --out ${WORK_DIR}/result
