@@ -136,6 +136,14 @@ test('a smoothed formation result: positions at and between points, cones, click
   assert.deepEqual((await page.evaluate(() => window.viewer.selection())).spacecraft,
     [traj.pointing[relative].spacecraft, traj.pointing[relative].target]);
 
+  // The first row of the worst list is the constraint with the lowest margin of the file; clicking it
+  // selects that constraint.
+  const lowest = traj.constraints.map((c) => Math.min(...c.true_margin));
+  const worst = lowest.indexOf(Math.min(...lowest));
+  await page.click('#worst li:first-child');
+  assert.deepEqual(await page.evaluate(() => { const s = window.viewer.selection(); return [s.type, s.index]; }),
+    ['constraint', worst]);
+
   // One step forward from a time point lands on the next one; play moves time on.
   await page.evaluate((t) => window.viewer.setTime(t), traj.time[k]);
   await page.click('#step-forward');

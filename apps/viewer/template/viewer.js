@@ -453,7 +453,7 @@
         ? new THREE.MeshBasicMaterial({ vertexColors: THREE.VertexColors })
         : new THREE.MeshLambertMaterial({ vertexColors: THREE.VertexColors }));
       this.scene.add(this.bodies.mesh);
-      const sphereGeometry = new THREE.SphereBufferGeometry(m.radius / 2, 14, 9);
+      const sphereGeometry = new THREE.SphereBufferGeometry(m.radius / 2, 12, 7);
       this.spheres = new Batch(m.radius > 0 && !this.top ? m.names.map(() => sphereGeometry) : [],
         new THREE.MeshBasicMaterial({ vertexColors: THREE.VertexColors, transparent: true, opacity: 0.08, depthWrite: false }));
       for (let i = 0; i < this.spheres.count; ++i) this.spheres.color(i, 0x9fb4d8);
@@ -613,12 +613,21 @@
         fill.material.color.setHex(this.isSelected('constraint', c) ? 0xffffff : COLORS[state]);
       });
       this.updateHighlight();
+      // While playing, the panel follows at 10 Hz: a software compositor repaints every changed element.
+      if (!this.playing || !(performance.now() - this.panelAt < 100)) this.updatePanel();
+      this.dirty = true;
+    }
+
+    /** The slider, clock, selection text and time marker, at the current time. */
+    updatePanel() {
+      const m = this.m, t1 = m.times[m.times.length - 1];
+      this.panelAt = performance.now();
       $('slider').value = String(this.t);
       const label = m.timeLabel === 't' ? `t = ${this.t.toFixed(2)} s of ${t1.toFixed(2)} s`
         : `${m.timeLabel} ${this.t.toFixed(m.timeLabel === 'waypoint' ? 2 : 3)} of ${t1.toFixed(3)} ${m.timeUnit}`;
-      $('clock').textContent = label + ` (step ${k + Math.round(s)})`;
+      $('clock').textContent = label + ` (step ${this.k + Math.round(this.s)})`;
+      this.describeSelection();
       this.drawMarker();
-      this.dirty = true;
     }
 
     updateCones() {
@@ -686,6 +695,9 @@
     updateHighlight() {
       const lit = new Set(this.selectedSpacecraft());
       for (let i = 0; i < this.bodies.count; ++i) this.bodies.color(i, lit.has(i) ? lighter(this.colors[i].getHex(), 0.45) : this.colors[i].getHex());
+    }
+
+    describeSelection() {
       const box = $('selection');
       const s = this.selected;
       if (!s) {
@@ -961,6 +973,7 @@
     pause() {
       this.playing = false;
       $('play').textContent = 'Play';
+      this.updatePanel();
     }
 
     /** Moves to the next (+1) or previous (-1) time point. */
