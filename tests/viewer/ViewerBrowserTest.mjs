@@ -158,6 +158,15 @@ test('a smoothed formation result: positions at and between points, cones, click
   await page.click('#play');
 
   await assertDrawn(page, path.join(dir, 'screenshot.png'));
+  // Save PNG downloads the 3D view at the current time, drawn.
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#save-png')]);
+  const t = await page.evaluate(() => window.viewer.getTime());
+  assert.equal(download.suggestedFilename(), `coupled_maneuver_t${t.toFixed(2)}.png`);
+  const saved = fs.readFileSync(await download.path());
+  assert.equal(saved.subarray(1, 4).toString(), 'PNG');
+  const box = await page.locator('#scene canvas').boundingBox();
+  const { lit, total } = await litPixels(saved, { x: 0, y: 0, width: Math.round(box.width), height: Math.round(box.height) });
+  assert.ok(lit > 0.01 * total, `the saved PNG has ${lit} of ${total} pixels drawn`);
   assert.deepEqual(problems, []);
   assert.deepEqual(await page.evaluate(() => window.viewer.errors()), []);
   await page.close();

@@ -20,7 +20,7 @@ export async function launch() {
 /** Opens \a file in a new page of \a browser and waits for the viewer's first frames. Returns the page
     and what it wrote to the console: messages of type error and uncaught exceptions. */
 export async function openViewer(browser, file, viewport = { width: 1280, height: 800 }) {
-  const page = await browser.newPage({ viewport });
+  const page = await browser.newPage({ viewport, acceptDownloads: true });
   const problems = [];
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`console.error: ${m.text()}`); });
   page.on('pageerror', (e) => problems.push(`uncaught: ${e.message}`));
