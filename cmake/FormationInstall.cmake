@@ -18,7 +18,7 @@ endforeach()
 # The programs, in bin/ next to lib/ (found through their RPATH wherever the prefix goes), exported
 # as ompl_formation::formation-plan etc. so that a consumer's build can run them; the plotting
 # scripts as formation-plot-trajectory and formation-plot-ocp.
-set(formation_programs formation-plan formation-benchmark formation-ocp)
+set(formation_programs formation-plan formation-view formation-benchmark formation-ocp)
 set_target_properties(${formation_programs} PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS ${formation_programs} EXPORT ompl_formationTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_trajectory.py DESTINATION ${CMAKE_INSTALL_BINDIR}
@@ -37,3 +37,6 @@ install(FILES ${PROJECT_BINARY_DIR}/ompl_formationConfig.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_formation)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_formation/scenarios
   FILES_MATCHING PATTERN "*.yaml")
+# The viewer template where formation-view and formation-plan look for it (share/ompl_formation/viewer
+# beside bin/, docs/viewer.md).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/apps/viewer/template/ DESTINATION ${FORMATION_VIEWER_INSTALL_SUBDIR})

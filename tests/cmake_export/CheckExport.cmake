@@ -67,3 +67,16 @@ foreach(script formation-plot-trajectory formation-plot-ocp)
   run("installed ${script}" ${prefix}/bin/${script} --help)
 endforeach()
 message(STATUS "installed programs ran from ${prefix}/bin")
+
+# The installed programs find the installed viewer template (share/ompl_formation/viewer) and write
+# view.html beside a result.
+run("installed formation-view" ${prefix}/bin/formation-view --help)
+string(REGEX REPLACE "[ \n]+" "" flat "${out}")  # the help wraps long defaults
+if(NOT flat MATCHES "${prefix}/share/ompl_formation/viewer")
+  message(FATAL_ERROR "the installed formation-view does not use the installed template:\n${out}")
+endif()
+run("installed formation-plan --smoother none" ${prefix}/bin/formation-plan ${SCENARIO} --smoother none --quiet
+  --out ${WORK_DIR}/result)
+if(NOT EXISTS ${WORK_DIR}/result/view.html)
+  message(FATAL_ERROR "the installed formation-plan wrote no view.html")
+endif()
