@@ -266,19 +266,19 @@ int main(int argc, char **argv)
                     [](const apps::PlannerInstance &p)
                     { return p.sampler != "uniform" || p.objective != "length" || p.threshold; });
 
-    // Stock RRT-family planners publish no iteration count; their uniform samples are one per iteration.
-    const auto samples = CountingStateSampler::install(setup->getStateSpace());
+    // Stock RRT-family planners publish no iteration count; their samples tell it.
+    const CountingStateSampler::Counts samples = CountingStateSampler::install(*setup);
     unsigned long runSeed = 0;
     const apps::PlannerInstance *current = nullptr;
-    campaign.setPreRunEvent([&](const ob::PlannerPtr &) { samples->store(0); });
+    campaign.setPreRunEvent([&](const ob::PlannerPtr &) { samples.reset(); });
     campaign.setPostRunEvent(
         [&](const ob::PlannerPtr &, ot::Benchmark::RunProperties &run)
         {
             run["seed INTEGER"] = std::to_string(runSeed);
             run["rank INTEGER"] = std::to_string(ranks.rank());
-            if (run.count("iterations INTEGER") == 0 &&
-                CountingStateSampler::countsIterationsOf(current->type))
-                run["iterations INTEGER"] = std::to_string(samples->load());
+            if (run.count("iterations INTEGER") == 0)
+                if (const auto iterations = CountingStateSampler::iterationsOf(current->type, samples))
+                    run["iterations INTEGER"] = std::to_string(*iterations);
         });
 
     std::signal(SIGINT, onSignal);

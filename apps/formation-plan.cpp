@@ -172,7 +172,7 @@ int main(int argc, char **argv)
         return 2;
     }
 
-    const auto samples = CountingStateSampler::install(setup.getStateSpace());
+    const CountingStateSampler::Counts samples = CountingStateSampler::install(setup);
     {
         std::ostringstream s;
         s << "loaded " << setup.getProblemName() << ": " << description << ", "
@@ -267,8 +267,8 @@ int main(int argc, char **argv)
         const auto progress = setup.getPlanner()->getPlannerProgressProperties();
         if (const auto it = progress.find("iterations INTEGER"); it != progress.end())
             json.field("iterations", std::stoll(it->second()));
-        else if (CountingStateSampler::countsIterationsOf(o.planner))
-            json.field("iterations", samples->load());
+        else if (const auto iterations = CountingStateSampler::iterationsOf(o.planner, samples))
+            json.field("iterations", static_cast<long long>(*iterations));
         else
             json.null("iterations");
         if (pathVerified)

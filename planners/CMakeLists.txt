@@ -1,6 +1,7 @@
 # ConnectorRRT and its local connectors (seed chapter 3), the planner registry.
 formation_add_module(planners
   src/ConnectorRRT.cpp
+  src/CountingGoalState.cpp
   src/CountingStateSampler.cpp
   src/DirectConnector.cpp
   src/LocalConnector.cpp

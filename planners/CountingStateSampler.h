@@ -3,17 +3,20 @@
 
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/StateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
 
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace ompl_formation
 {
     /** \brief A state sampler that forwards to the space's default sampler and counts the uniform
-        samples drawn. RRT, RRTConnect and the seed's Rrt-Bidirectional (section 2.2.1) draw exactly
-        one uniform sample per main-loop iteration, so the count is their iteration count even where
-        the planner publishes none. */
+        samples drawn, for the iteration counts of planners that publish none (OMPL's RRT family):
+        RRTConnect and BiTRRT draw exactly one uniform sample per main-loop iteration; RRT, LazyRRT,
+        RRT* and TRRT one uniform sample or, with probability goalBias, one goal sample, which
+        CountingGoalState counts (install() sets up both; iterationsOf() adds what the planner draws). */
     class CountingStateSampler : public ompl::base::StateSampler
     {
       public:
@@ -28,12 +31,23 @@ namespace ompl_formation
                                double distance) override;
         void sampleGaussian(ompl::base::State *state, const ompl::base::State *mean, double stdDev) override;
 
-        /** \brief Whether the planner of registry name \a planner (PlannerRegistry) draws exactly one
-            uniform sample per main-loop iteration, so that the count is its iteration count. */
-        static bool countsIterationsOf(const std::string &planner);
+        /** \brief The counters of one run: uniform samples and goal samples. */
+        struct Counts
+        {
+            Counter uniform, goal;
 
-        /** \brief Installs counting samplers on \a space; returns the counter they share. */
-        static Counter install(const ompl::base::StateSpacePtr &space);
+            /** \brief Both to zero (before each run). */
+            void reset() const;
+        };
+
+        /** \brief Installs counting samplers on \a setup's space and, if its goal is a GoalState, a
+            CountingGoalState of the same state in its problem definition. */
+        static Counts install(ompl::geometric::SimpleSetup &setup);
+
+        /** \brief The main-loop iterations of the planner of registry name \a planner (PlannerRegistry)
+            from \a counts, if its samples tell them: the uniform samples (rrtconnect, bitrrt), or the
+            uniform and goal samples (rrt, lazyrrt, rrtstar, trrt); none for other planners. */
+        static std::optional<unsigned long> iterationsOf(const std::string &planner, const Counts &counts);
 
       private:
         ompl::base::StateSamplerPtr inner_;

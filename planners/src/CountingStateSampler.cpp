@@ -1,5 +1,7 @@
 #include "ompl_formation/planners/CountingStateSampler.h"
 
+#include "ompl_formation/planners/CountingGoalState.h"
+
 #include <set>
 
 namespace ob = ompl::base;
@@ -27,18 +29,33 @@ namespace ompl_formation
         inner_->sampleGaussian(state, mean, stdDev);
     }
 
-    bool CountingStateSampler::countsIterationsOf(const std::string &planner)
+    void CountingStateSampler::Counts::reset() const
     {
-        static const std::set<std::string> oneSamplePerIteration{"rrtconnect", "rrt",  "lazyrrt",
-                                                                 "rrtstar",    "trrt", "bitrrt"};
-        return oneSamplePerIteration.count(planner) != 0;
+        uniform->store(0);
+        goal->store(0);
     }
 
-    CountingStateSampler::Counter CountingStateSampler::install(const ob::StateSpacePtr &space)
+    CountingStateSampler::Counts CountingStateSampler::install(ompl::geometric::SimpleSetup &setup)
     {
-        auto counter = std::make_shared<std::atomic<unsigned long>>(0);
-        space->setStateSamplerAllocator([counter](const ob::StateSpace *s)
-                                        { return std::make_shared<CountingStateSampler>(s, counter); });
-        return counter;
+        Counts counts{std::make_shared<std::atomic<unsigned long>>(0),
+                      std::make_shared<std::atomic<unsigned long>>(0)};
+        setup.getStateSpace()->setStateSamplerAllocator(
+            [counter = counts.uniform](const ob::StateSpace *s)
+            { return std::make_shared<CountingStateSampler>(s, counter); });
+        if (const auto *goal = dynamic_cast<const ob::GoalState *>(setup.getGoal().get()))
+            setup.setGoal(std::make_shared<CountingGoalState>(*goal, counts.goal));
+        return counts;
+    }
+
+    std::optional<unsigned long> CountingStateSampler::iterationsOf(const std::string &planner,
+                                                                    const Counts &counts)
+    {
+        static const std::set<std::string> uniformOnly{"rrtconnect", "bitrrt"};
+        static const std::set<std::string> goalBiased{"rrt", "lazyrrt", "rrtstar", "trrt"};
+        if (uniformOnly.count(planner) != 0)
+            return counts.uniform->load();
+        if (goalBiased.count(planner) != 0)
+            return counts.uniform->load() + counts.goal->load();
+        return std::nullopt;
     }
 }  // namespace ompl_formation

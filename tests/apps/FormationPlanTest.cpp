@@ -165,7 +165,6 @@ TEST_CASE("formation-plan reports bad input with exit code 2 and writes nothing"
     CHECK(r.code == 2);
     CHECK(r.err.find("--decomposition expects joint or spacecraft") != std::string::npos);
     CHECK_FALSE(fs::exists(out / "summary.json"));
-
 }
 
 TEST_CASE("formation-plan --decomposition spacecraft: the seed's sweeps, recorded in summary.json", "[apps]")
@@ -181,12 +180,13 @@ TEST_CASE("formation-plan --decomposition spacecraft: the seed's sweeps, recorde
     CHECK(summary.find("\"trajectory_feasible\": true") != std::string::npos);
 }
 
-TEST_CASE("formation-plan exits 1 when the time limit is too short", "[apps]")
+TEST_CASE("formation-plan exits 1 when the problem is not solved in its time limit", "[apps]")
 {
     const fs::path dir = freshDir("timeout");
-    // Stock RRTConnect does not solve the 16-spacecraft crossing in 0.05 s.
-    const Run r = run(
-        scenarioPath("crossing_16") + " --planner rrtconnect --time-limit 0.05 --out " + dir.string(), dir);
+    // A wall across the plane: no planner can solve it, so the run ends at its time limit.
+    const Run r = run(std::string(FORMATION_SOURCE_DIR) +
+                          "/tests/apps/data/walled_plane.yaml --time-limit 0.2 --out " + dir.string(),
+                      dir);
     CHECK(r.code == 1);
     CHECK(fs::exists(dir / "summary.json"));
     CHECK_FALSE(fs::exists(dir / "path.csv"));

@@ -18,7 +18,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -197,20 +196,26 @@ TEST_CASE("the same seed gives the same path; another seed another one", "[conne
     CHECK(a.coordinates != c.coordinates);
 }
 
-TEST_CASE("a 0.1 s limit on a 16-spacecraft problem is honoured inside the connector", "[connector]")
+TEST_CASE("the termination condition is polled inside the connector and honoured at once", "[connector]")
 {
-    // The direct connector cannot solve the crossing, so the run ends on the termination condition.
+    // The direct connector cannot solve the crossing, so the run ends on the termination condition. It
+    // trips at its 200th poll (a count, not a clock): the planner must return within a few more polls,
+    // and it must have polled inside its connect loops (more polls than iterations), not only once per
+    // iteration of its main loop.
     auto setup = load("crossing_16");
     auto planner = std::make_shared<ConnectorRRT>(setup->getSpaceInformation());
     planner->setConnector("direct");
     setup->setPlanner(planner);
     setup->setup();
-    const auto start = std::chrono::steady_clock::now();
-    const ob::PlannerStatus status = setup->solve(0.1);
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    constexpr unsigned long tripAt = 200;
+    unsigned long polls = 0;
+    const ob::PlannerTerminationCondition ptc([&] { return ++polls >= tripAt; });
+    const ob::PlannerStatus status = planner->solve(ptc);
     // Out of time: nothing, or (as RRTConnect) the start tree's closest approach.
     CHECK((status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::APPROXIMATE_SOLUTION));
-    CHECK(elapsed < 0.5);
+    CHECK(polls >= tripAt);
+    CHECK(polls <= tripAt + 4);
+    CHECK(planner->getIterations() < polls / 2);
 }
 
 TEST_CASE("planner data holds both trees and the benchmark properties", "[connector]")
