@@ -3,7 +3,10 @@
 
 #include "ompl_formation/spaces/ConstraintModel.h"
 
+#include <ompl/base/PlannerTerminationCondition.h>
+
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 
 #include <vector>
 
@@ -15,9 +18,22 @@ namespace ompl_formation
 
         Solved exactly on its dual, min over lambda >= 0 of 1/2 lambda^T (A A^T) lambda +
         lambda^T (A p - b), by the active-set method of Lawson and Hanson for bound-constrained
-        quadratic programs, which ends after finitely many small dense solves; then
-        y = p + A^T lambda. The half-spaces a step can reach (ConstraintModel::stepBounds) are few, so
-        the m x m systems are small (docs/connectors.md has the choice and the measurement). */
+        quadratic programs; then y = p + A^T lambda. The rows are sparse (a collision touches two
+        spacecraft, a pointing constraint one or two) and A A^T is zero between rows that share no
+        coordinate, so the program splits into independent blocks along the spacecraft that interact
+        in this step, each solved on its own (issue 19). A A^T is never formed: its products go
+        through A (stored by rows and by columns), and each passive-set solve forms A_P A_P^T for
+        the passive rows only, again split into the groups that share coordinates (in a crowd most
+        rows of a block are inactive, and the active ones fall into small groups). So memory is
+        linear in the rows' entries plus the passive groups' products, whatever the number of rows
+        (issue 18: 100,000 rows on the same few coordinates need no 100,000^2 matrix; their passive
+        set, being independent, has at most as many rows as coordinates).
+
+        A block of up to getDenseLimit() rows adds one constraint per change, the textbook method; a
+        larger block (a crowd) adds at once the most violated constraints that share no coordinate,
+        drops those that could not move, and falls back to one at a time where that does not lower
+        the dual objective. Groups above the dense limit are factorized sparse (Eigen's
+        SimplicialLDLT). The termination condition is polled before every change. */
     class PolytopeProjection
     {
       public:
@@ -35,20 +51,77 @@ namespace ompl_formation
         /** \brief See setTolerance(). */
         double getTolerance() const { return tolerance_; }
 
+        /** \brief Largest block solved one constraint at a time with dense factorizations (rows,
+            default 96). */
+        void setDenseLimit(unsigned int rows) { denseLimit_ = rows; }
+        /** \brief See setDenseLimit(). */
+        unsigned int getDenseLimit() const { return denseLimit_; }
+
         /** \brief Projects \a p onto the intersection of \a halfSpaces into \a y; returns the number of
             active-set changes. An empty intersection gives the least-squares compromise of the
             active rows; callers re-check what they use.
 
             \a multipliers, if given (one per half-space, >= 0), is the starting point of the dual and
             receives its solution: successive steps of a branch share most of their active
-            constraints and nearly their multipliers, so a warm start saves most of the changes. */
+            constraints and nearly their multipliers, so a warm start saves most of the changes.
+
+            \a ptc, if given, is polled before every change; once it is true the method stops with
+            the multipliers reached (>= 0, not optimal), and \a y from them. */
         unsigned int project(const Eigen::VectorXd &p, const std::vector<HalfSpace> &halfSpaces,
-                             Eigen::VectorXd &y, Eigen::VectorXd *multipliers = nullptr);
+                             Eigen::VectorXd &y, Eigen::VectorXd *multipliers = nullptr,
+                             const ompl::base::PlannerTerminationCondition *ptc = nullptr);
+
+        /** \brief Number of independent blocks of the last project(). */
+        std::size_t getBlockCount() const { return blockCount_; }
+
+        /** \brief Rows of the largest block of the last project(). */
+        std::size_t getLargestBlock() const { return largestBlock_; }
+
+        /** \brief Entries of the rows stored by the last project(): its memory is linear in them
+            (A A^T is never formed; a passive set's A_P A_P^T is, group by group). */
+        std::size_t getStoredEntries() const;
 
       private:
+        /** \brief Union-find whose roots are the smallest members. */
+        struct Groups
+        {
+            std::vector<std::size_t> parent;
+            void reset(std::size_t n);
+            std::size_t find(std::size_t k);
+            void unite(std::size_t a, std::size_t b);
+        };
+
+        /** \brief One block of rows that share coordinates only among themselves, in local indices:
+            the rows of A (CSR) and its columns (CSC); A A^T is never formed. */
+        struct Block
+        {
+            std::vector<Eigen::Index> rows;
+            std::vector<std::size_t> rowStart, columnStart;
+            std::vector<GradientEntry> rowEntries, columnEntries;
+            std::size_t coordinates{0};
+            Eigen::VectorXd c;
+            /** \brief out = A A^T l through u = A^T l. */
+            void hessianTimes(const Eigen::VectorXd &l, Eigen::VectorXd &u, Eigen::VectorXd &out) const;
+        };
+
+        /** \brief Lawson-Hanson on one block: min 1/2 l^T (A A^T + regularization) l + c^T l, l >= 0,
+            from \a lambda. */
+        unsigned int solveBlock(const Block &block, double regularization, double scale,
+                                Eigen::VectorXd &lambda, const ompl::base::PlannerTerminationCondition *ptc);
+
+        /** \brief z = the minimizer on the \a passive rows (0 elsewhere), group by group of rows that
+            share coordinates, each group's A_P A_P^T accumulated per coordinate. */
+        void solvePassive(const Block &block, const std::vector<bool> &passive, double regularization,
+                          Eigen::VectorXd &z);
+
         double tolerance_{1e-12};
-        /** \brief Per coordinate, the rows touching it (row index, coefficient). */
-        std::vector<std::vector<GradientEntry>> columns_;
+        unsigned int denseLimit_{96};
+        std::size_t blockCount_{0}, largestBlock_{0};
+        std::vector<Block> blocks_;
+        Groups groups_;
+        std::vector<std::size_t> groupOf_, localOf_;
+        std::vector<std::vector<std::size_t>> groupRows_;
+        std::vector<std::vector<Eigen::Triplet<double>>> triplets_;
     };
 }  // namespace ompl_formation
 

@@ -16,7 +16,9 @@ namespace ompl_formation
         between them) and keeps it a descent direction of the distance. Here delta = the tangent vector from x
        to the target, W = diag(1 for lengths, Ka for angles) (the seed's d(x1, x2) = ||x1 - x2|| + K angle(q1,
        q2) with K = 0.1, Eq. 3.5), and beta_k a small buffer against the curvature of the constraints. Only
-       constraints that one step can reach (ConstraintModel::stepBounds) enter the program. The step is
+       constraints that one step can reach enter the program (ConstraintModel::nearConstraints, which
+       finds them without evaluating the far pairs), in memory and time linear in their number
+       (PolytopeProjection's blocks). The step is
        accepted only if the new state is valid and the motion to it is certified; a step that curvature took
        out of the safe set is first pulled back by a few Newton corrections (the same program with delta = 0),
        and a step still rejected is halved (twice at most). The branch slides along the constraint boundaries
@@ -49,24 +51,36 @@ namespace ompl_formation
         double getOrientationWeight() const { return ka_; }
 
       private:
+        /** \brief The multipliers of a step program by constraint index (rows ascending), the warm
+            start of the next one. */
+        struct Multipliers
+        {
+            std::vector<std::size_t> rows;
+            Eigen::VectorXd values;
+        };
+
         /** \brief Computes the step dx from \a x toward tangent vector \a delta within \a scale times
-            the step limits, warm-started from and updating \a lastMultipliers (per constraint). */
+            the step limits, warm-started from and updating \a last; polls \a ptc. */
         void solveStep(const ompl::base::State *x, const Eigen::VectorXd &delta, double scale,
-                       Eigen::VectorXd &dx, Eigen::VectorXd &lastMultipliers);
+                       Eigen::VectorXd &dx, Multipliers &last,
+                       const ompl::base::PlannerTerminationCondition &ptc);
 
         /** \brief Newton corrector: moves \a state back into the safe set with the smallest steps
             that restore the linearized margins; returns whether it is there. */
-        bool correct(ompl::base::State *state, double scale);
+        bool correct(ompl::base::State *state, double scale,
+                     const ompl::base::PlannerTerminationCondition &ptc);
 
         double step_{0.5}, angularStep_{0.15}, ka_{0.1};
         PolytopeProjection projection_;
         std::vector<PolytopeProjection::HalfSpace> halfSpaces_;
-        std::vector<GradientEntry> gradient_;
+        std::vector<NearConstraint> near_;
+        std::vector<GradientEntry> gradients_;
+        std::vector<std::size_t> offsets_;
         /** \brief Constraint index of each half-space, and the multipliers of the last predictor and
-            corrector steps per constraint (their warm starts). */
+            corrector steps (their warm starts). */
         std::vector<std::size_t> rows_;
-        Eigen::VectorXd predictorMultipliers_, correctorMultipliers_, rowMultipliers_;
-        Eigen::VectorXd weights_, dense_;
+        Multipliers predictorMultipliers_, correctorMultipliers_;
+        Eigen::VectorXd rowMultipliers_, weights_, dense_;
     };
 }  // namespace ompl_formation
 

@@ -10,10 +10,15 @@ margin, and writes plain YAML in the schema of docs/scenarios.md:
   star_rotation_8, star_rotation_16 section 3.4.8 (90 deg rotation of a star-like formation)
   star_rotation_32, _64             not in the seed: the same rotation with more rings, for scaling runs
   diagonal_to_star_8, _16           section 3.4.9 (randomly perturbed diagonal -> star), RANDOM_SEED
+  swarm_N (N even, 4..1000)         not in the seed: antipodal sphere swaps for the scaling runs of
+                                    docs/results.md (N/2 Fibonacci directions, radius 3 sqrt(N), R 2)
 
 Python 3 standard library only; the output is deterministic (random.Random(RANDOM_SEED), which uses
 only random.random()). Usage: python3 scenarios/generate_large.py [output_dir]  (default: the
-directory of this script). The geometry choices are listed in docs/scenarios.md.
+directory of this script) writes the files above, and swarm_128 and swarm_256 into its swarm/
+subfolder (kept out of the test suites, which plan every file of scenarios/);
+python3 scenarios/generate_large.py --swarm N [output_dir] writes swarm_N alone into output_dir
+(default: the swarm/ subfolder), as benchmarks/run_scaling.py does for the other sizes. The geometry choices are listed in docs/scenarios.md.
 """
 import math
 import os
@@ -163,7 +168,7 @@ def write_scenario(outdir, sc):
     out.append('seed_reference: "%s"' % sc["seed_reference"])
     lo, hi = sc["workspace"]
     out.append("workspace: {lower: %s, upper: %s}" % (vec(lo), vec(hi)))
-    out.append("collision_radius: %s" % num(COLLISION_RADIUS))
+    out.append("collision_radius: %s" % num(sc.get("collision_radius", COLLISION_RADIUS)))
     out.append("safety_margin: %s" % num(MARGIN))
     out.append("inertia: [1, 1, 1]")
     if sc.get("inertial_vectors"):
@@ -196,7 +201,7 @@ def write_scenario(outdir, sc):
 
 
 # ----------------------------------------------------------------------------- checks
-def check_configuration(vehicles, constraints, which, workspace, sun=None):
+def check_configuration(vehicles, constraints, which, workspace, sun=None, radius=COLLISION_RADIUS):
     """Every constraint of the file, with the margin, at 'start' or 'goal'. Raises on failure."""
     pos = {v["name"]: v[which][0] for v in vehicles}
     att = {v["name"]: v[which][1] for v in vehicles}
@@ -209,7 +214,7 @@ def check_configuration(vehicles, constraints, which, workspace, sun=None):
     for i in range(len(names)):
         for j in range(i + 1, len(names)):
             d = math.dist(pos[names[i]], pos[names[j]])
-            if d < COLLISION_RADIUS * (1 + MARGIN):
+            if d < radius * (1 + MARGIN):
                 raise ValueError("%s: %s-%s only %.3f apart" % (which, names[i], names[j], d))
     for c in constraints:
         i = c["spacecraft"]
@@ -510,12 +515,78 @@ def diagonal_to_star(n, outdir, rnd):
     return write_scenario(outdir, sc)
 
 
+# ----------------------------------------------------------------------------- swarm scaling family
+SWARM_RADIUS = 2.0              # collision radius of the swarm_N files (issue 19's measurements)
+
+
+def fibonacci_half(n_pairs):
+    """The upper half of a Fibonacci sphere of 2 * n_pairs points (unit vectors, deterministic)."""
+    n = 2 * n_pairs
+    ga = math.pi * (3 - math.sqrt(5))
+    pts = []
+    for k in range(n_pairs):
+        z = 1 - (2 * k + 1) / n
+        r = math.sqrt(1 - z * z)
+        pts.append([r * math.cos(k * ga), r * math.sin(k * ga), z])
+    return pts
+
+
+def swarm(n, outdir):
+    """swarm_N: N/2 Fibonacci directions and their antipodes on a sphere of radius 3 sqrt(N); each
+    spacecraft swaps with its antipode and points body X at it within 40 deg (one relative cone each)."""
+    if n < 4 or n % 2:
+        raise ValueError("swarm_N needs an even N >= 4, not %d" % n)
+    radius = 3.0 * math.sqrt(n)
+    ws = ([-(radius + 6.0)] * 3, [radius + 6.0] * 3)
+    vehicles, constraints = [], []
+    for k, d in enumerate(fibonacci_half(n // 2)):
+        p = scale(d, radius)
+        n_axis = norm(cross(d, Z_AXIS if abs(d[2]) < 0.9 else X_AXIS))
+        flip = qaxis(n_axis, 180.0)
+        a, b = "sc%d" % (2 * k + 1), "sc%d" % (2 * k + 2)
+        for name, pos, to_partner in ((a, p, scale(d, -1)), (b, scale(p, -1), d)):
+            q0 = frames_to_q([X_AXIS, Y_AXIS, Z_AXIS], [to_partner, cross(n_axis, to_partner), n_axis])
+            vehicles.append({"name": name, "instruments": {"ranging": X_AXIS},
+                             "start": (pos, q0), "goal": (scale(pos, -1), qmul(flip, q0))})
+        constraints.append(rel_inside(a, "ranging", b, "%s_at_%s" % (a, b)))
+        constraints.append(rel_inside(b, "ranging", a, "%s_at_%s" % (b, a)))
+    for which in ("start", "goal"):
+        check_configuration(vehicles, constraints, which, ws, radius=SWARM_RADIUS)
+    comment = ("Scaling problem for docs/results.md (not in the seed): the crossing of seed section 3.4.7 "
+               "as an antipodal sphere swap.\n"
+               "%d spacecraft: %d directions of the upper half of a Fibonacci sphere and their antipodes, on "
+               "a sphere of radius 3 sqrt(N) = %s; pairs (sc1,sc2), (sc3,sc4), ... swap places, so every "
+               "straight-line path runs through the origin. Body X points at the partner within 40 deg "
+               "(one relative stay-inside cone per spacecraft); the goal attitude is the start one turned "
+               "180 deg about an axis perpendicular to the pair line.\n"
+               "Collision radius %s, every pair: N (N - 1) / 2 = %d collision constraints."
+               % (n, n // 2, num(radius), num(SWARM_RADIUS), n * (n - 1) // 2))
+    desc = ("Not in the seed: %d spacecraft on a sphere of radius %s swap places with their antipodes "
+            "while pointing body X at them within 40 deg; all straight paths meet at the origin "
+            "(scaling family of seed 3.4.7)." % (n, num(radius)))
+    sc = {"name": "swarm_%d" % n, "comment": comment, "description": desc,
+          "seed_reference": "none (scaling extension of section 3.4.7)", "workspace": ws,
+          "vehicles": vehicles, "constraints": constraints, "collision_radius": SWARM_RADIUS,
+          "time_limit": 60}
+    return write_scenario(outdir, sc)
+
+
 def main():
+    swarm_dir = os.path.join(os.path.dirname(os.path.abspath(__file__)), "swarm")
+    if len(sys.argv) > 1 and sys.argv[1] == "--swarm":
+        if len(sys.argv) < 3:
+            sys.exit("usage: generate_large.py --swarm N [output_dir]")
+        outdir = sys.argv[3] if len(sys.argv) > 3 else swarm_dir
+        print("wrote", swarm(int(sys.argv[2]), outdir))
+        return
     outdir = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
     rnd = random.Random(RANDOM_SEED)
     written = [crossing(n, outdir) for n in (8, 16, 32, 64)]
     written += [star_rotation(n, outdir) for n in (8, 16, 32, 64)]
     written += [diagonal_to_star(n, outdir, rnd) for n in (8, 16)]
+    swarm_out = os.path.join(outdir, "swarm")
+    os.makedirs(swarm_out, exist_ok=True)
+    written += [swarm(n, swarm_out) for n in (128, 256)]
     for p in written:
         print("wrote", p)
 

@@ -21,6 +21,7 @@ target_sources(ompl_formation PRIVATE
   src/Scenario.cpp
   src/ScenarioError.cpp
   src/ScenarioLoader.cpp
+  src/SpatialGrid.cpp
   src/YamlReader.cpp)
 
 # Private headers of the module (YamlReader) are shared with the other modules of the library.

@@ -24,6 +24,8 @@ namespace ompl_formation
         double stepBound(const FormationSnapshot &snapshot, const std::vector<double> &translation,
                          const std::vector<double> &rotation) const override;
         double safetyGap() const override { return safeRadius_ - radius_; }
+        /** \brief The safe radius R (1 + s): both margins are at least ||r_i - r_j|| - R (1 + s). */
+        double screeningDistance() const override { return safeRadius_; }
         std::vector<unsigned int> spacecraft() const override { return {i_, j_}; }
 
       private:

@@ -29,6 +29,18 @@ namespace ompl_formation
         double value;
     };
 
+    /** \brief A constraint kept by ConstraintModel::nearConstraints(), with what margins() and
+        stepBounds() give for it. */
+    struct NearConstraint
+    {
+        /** \brief Index of the constraint. */
+        std::size_t index;
+        /** \brief Its margin at the state (against the limit asked for). */
+        double margin;
+        /** \brief Its step bound for the box asked for. */
+        double bound;
+    };
+
     /** \brief The path constraints of a planning problem, as planners and smoothers see them, without
         knowing what the state describes (spacecraft, or a point in the plane for section 3.3).
 
@@ -75,6 +87,45 @@ namespace ompl_formation
         virtual void stepBounds(const ompl::base::State *state, const Eigen::Ref<const Eigen::VectorXd> &box,
                                 Eigen::Ref<Eigen::VectorXd> out) const;
 
+        /** \brief Writes into \a out (cleared first), in increasing index order, every constraint k with
+            margin_k(\a state, \a limit) < bound_k + \a reach, where bound_k is stepBounds()'s bound for
+            \a box, with its margin and bound: the constraints that a perturbation within the box
+            can bring below \a reach (a zero box: the margins below \a reach). Exactly the set the
+            two full evaluations select, so local methods screen with it. The default evaluates
+            every constraint; FormationConstraintModel finds the close pairs on a grid in time
+            about N plus the close pairs (docs/constraints.md). */
+        virtual void nearConstraints(const ompl::base::State *state,
+                                     const Eigen::Ref<const Eigen::VectorXd> &box, double reach,
+                                     ConstraintLimit limit, std::vector<NearConstraint> &out) const;
+
+        /** \brief Writes into \a out (cleared first), in increasing index order, a set of constraints
+            that holds every k whose \a limit margin can be below \a reach somewhere on the direct
+            motion from \a from to \a to (the space's interpolate()): the margins of those left out
+            stay >= \a reach on the whole motion, so a certifier need only step through the others.
+            The default keeps every constraint. */
+        virtual void motionConstraints(const ompl::base::State *from, const ompl::base::State *to,
+                                       double reach, ConstraintLimit limit,
+                                       std::vector<std::size_t> &out) const;
+
+        /** \brief Writes the margins of the constraints \a indices (in that order) at \a state into
+            \a out (size indices.size()). The default evaluates all and picks. */
+        virtual void marginsOf(const ompl::base::State *state, ConstraintLimit limit,
+                               const std::vector<std::size_t> &indices,
+                               Eigen::Ref<Eigen::VectorXd> out) const;
+
+        /** \brief rateBounds() of the constraints \a indices (in that order) into \a out. The default
+            evaluates all and picks. */
+        virtual void rateBoundsOf(const ompl::base::State *from, const ompl::base::State *to,
+                                  const std::vector<std::size_t> &indices,
+                                  Eigen::Ref<Eigen::VectorXd> out) const;
+
+        /** \brief The gradients of the constraints \a indices at one \a state: gradient r's entries
+            are entries[offsets[r]] to entries[offsets[r + 1] - 1] (both vectors are cleared first;
+            offsets gets indices.size() + 1 values). The default calls gradient() per constraint. */
+        virtual void gradientsOf(const ompl::base::State *state, const std::vector<std::size_t> &indices,
+                                 std::vector<GradientEntry> &entries,
+                                 std::vector<std::size_t> &offsets) const;
+
         /** \brief True margin minus safe margin of constraint \a k (>= 0, constant). */
         virtual double safetyGap(std::size_t k) const = 0;
 
@@ -86,10 +137,11 @@ namespace ompl_formation
         virtual void localCoordinates(const ompl::base::State *from, const ompl::base::State *to,
                                       Eigen::Ref<Eigen::VectorXd> dx) const = 0;
 
-        /** \brief Smallest safe margin at \a state, and the index of the constraint attaining it
-            (numConstraints() and +infinity where there are none). */
-        double smallestMargin(const ompl::base::State *state, ConstraintLimit limit,
-                              std::size_t *which = nullptr) const;
+        /** \brief Smallest \a limit margin at \a state, and the index of the constraint attaining it
+            (the lowest such index; numConstraints() and +infinity where there are none). Exact;
+            FormationConstraintModel finds it without evaluating the far pairs. */
+        virtual double smallestMargin(const ompl::base::State *state, ConstraintLimit limit,
+                                      std::size_t *which = nullptr) const;
     };
 
     /** \brief Shared pointer to a ConstraintModel. */

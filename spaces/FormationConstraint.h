@@ -5,6 +5,7 @@
 #include "ompl_formation/spaces/FormationMotion.h"
 #include "ompl_formation/spaces/FormationSnapshot.h"
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -61,6 +62,13 @@ namespace ompl_formation
 
         /** \brief True margin minus safe margin, >= 0. */
         virtual double safetyGap() const = 0;
+
+        /** \brief For a constraint of two spacecraft i, j that a distance screen may leave out: a
+            length D with margin >= ||r_i - r_j|| - D for both limits, and whose stepBound() and
+            rateBound() are at most the change of r_i - r_j (translation[i] + translation[j], and the
+            relative translation of the motion). FormationConstraintModel then evaluates it only for
+            pairs a SpatialGrid finds close. +infinity (the default): always evaluated. */
+        virtual double screeningDistance() const { return std::numeric_limits<double>::infinity(); }
 
         /** \brief The spacecraft the constraint depends on (one or two indices). */
         virtual std::vector<unsigned int> spacecraft() const = 0;

@@ -5,13 +5,23 @@
 #include "ompl_formation/spaces/FormationConstraint.h"
 #include "ompl_formation/spaces/FormationStateSpace.h"
 
+#include <Eigen/Geometry>
+
 #include <vector>
 
 namespace ompl_formation
 {
     /** \brief The ConstraintModel of a formation: a list of FormationConstraint on a
         FormationStateSpace, with the tangent chart of AttitudeCoordinates::RotationVector
-        (6 coordinates per spacecraft: d r_i, then an inertial rotation vector, q <- exp(d theta) q). */
+        (6 coordinates per spacecraft: d r_i, then an inertial rotation vector, q <- exp(d theta) q).
+
+        Screening (issue 19): constraints with a finite FormationConstraint::screeningDistance() D
+        (collisions, D = R (1 + s)) are indexed by their pair and evaluated by nearConstraints(),
+        motionConstraints() and smallestMargin() only for the pairs a SpatialGrid finds within D plus
+        what the query can add; every other constraint is always evaluated. A pair left out has
+        margin >= ||r_i - r_j|| - D, and the grid leaves out only pairs far enough for the query's
+        bound to hold (docs/constraints.md, "Screening"), so the answers are those of the full
+        evaluation in time about N plus the close pairs. */
     class FormationConstraintModel : public ConstraintModel
     {
       public:
@@ -46,13 +56,47 @@ namespace ompl_formation
         void localCoordinates(const ompl::base::State *from, const ompl::base::State *to,
                               Eigen::Ref<Eigen::VectorXd> dx) const override;
 
+        void nearConstraints(const ompl::base::State *state, const Eigen::Ref<const Eigen::VectorXd> &box,
+                             double reach, ConstraintLimit limit,
+                             std::vector<NearConstraint> &out) const override;
+        void motionConstraints(const ompl::base::State *from, const ompl::base::State *to, double reach,
+                               ConstraintLimit limit, std::vector<std::size_t> &out) const override;
+        void marginsOf(const ompl::base::State *state, ConstraintLimit limit,
+                       const std::vector<std::size_t> &indices,
+                       Eigen::Ref<Eigen::VectorXd> out) const override;
+        void rateBoundsOf(const ompl::base::State *from, const ompl::base::State *to,
+                          const std::vector<std::size_t> &indices,
+                          Eigen::Ref<Eigen::VectorXd> out) const override;
+        void gradientsOf(const ompl::base::State *state, const std::vector<std::size_t> &indices,
+                         std::vector<GradientEntry> &entries,
+                         std::vector<std::size_t> &offsets) const override;
+        double smallestMargin(const ompl::base::State *state, ConstraintLimit limit,
+                              std::size_t *which = nullptr) const override;
+
+        /** \brief The constraints evaluated whatever the distances (no finite screening distance),
+            in index order. */
+        const std::vector<std::size_t> &getUnscreened() const { return unscreened_; }
+
         /** \brief Margins on a snapshot, for code that has no OMPL state (the smoother). */
         void margins(const FormationSnapshot &snapshot, ConstraintLimit limit,
                      Eigen::Ref<Eigen::VectorXd> out) const;
 
       private:
+        /** \brief Calls \a f(k) for every screened constraint k of the pairs whose boxes (one per
+            spacecraft) a SpatialGrid finds closer than \a reach. */
+        template <typename F>
+        void forClosePairs(const std::vector<Eigen::AlignedBox3d> &boxes, double reach, F &&f) const;
+
         FormationStateSpacePtr space_;
         std::vector<FormationConstraintPtr> constraints_;
+        /** \brief Constraints without a finite screening distance. */
+        std::vector<std::size_t> unscreened_;
+        /** \brief The screened constraints by pair, CSR: for spacecraft i, entries pairStart_[i] to
+            pairStart_[i + 1] - 1 of pairPartner_ (j > i, ascending) and pairConstraint_ (k). */
+        std::vector<std::size_t> pairStart_, pairConstraint_;
+        std::vector<unsigned int> pairPartner_;
+        /** \brief Largest screening distance (0 without screened constraints). */
+        double maxScreeningDistance_{0.0};
     };
 }  // namespace ompl_formation
 

@@ -22,7 +22,13 @@ namespace ompl_formation
         safe margins). Where the rate bounds are huge (a line of sight through almost zero distance)
         the steps are tiny: a motion that needs more than getMaxChecks() points, or that is being
         checked when the termination condition set by setTerminationCondition() fires, is not certified
-        (reported invalid from the last point reached: conservative). Thread-safe. */
+        (reported invalid from the last point reached: conservative). Thread-safe.
+
+        Only the constraints ConstraintModel::motionConstraints() keeps for the motion are stepped
+        through, with the largest safety gap as reach: those it leaves out provably keep a true
+        margin above every floor and safe level on the whole motion (for collisions, the exact
+        smallest distance of the two straight-line paths, found on a SpatialGrid), so the
+        certificate is the same and a motion costs about N plus the close pairs per point. */
     class FormationMotionValidator : public ompl::base::MotionValidator
     {
       public:
@@ -65,6 +71,8 @@ namespace ompl_formation
                        double *lastGood) const;
 
         ConstraintModelPtr model_;
+        /** \brief Reach of the motion screen: the largest safety gap (+1e-12), at least absoluteFloor. */
+        double screeningReach_{absoluteFloor};
         unsigned long maxChecks_{100000};
         std::atomic<const ompl::base::PlannerTerminationCondition *> ptc_{nullptr};
         mutable std::atomic<unsigned long> checkedStates_{0};

@@ -27,52 +27,61 @@ namespace ompl_formation
     }
 
     void PotentialConnector::solveStep(const ob::State *x, const Eigen::VectorXd &delta, double scale,
-                                       Eigen::VectorXd &dx, Eigen::VectorXd &lastMultipliers)
+                                       Eigen::VectorXd &dx, Multipliers &last,
+                                       const ob::PlannerTerminationCondition &ptc)
     {
         const std::size_t n = model_->tangentDimension();
-        const std::size_t k = model_->numConstraints();
         // Scaled coordinates y = W dx turn the weighted distance into a Euclidean projection.
         Eigen::VectorXd box(n), y;
         for (std::size_t c = 0; c < n; ++c)
             box[c] = scale * (model_->isRotational(c) ? angularStep_ : step_);
-        Eigen::VectorXd margins(k), bounds(k);
-        model_->margins(x, ConstraintLimit::Safe, margins);
-        model_->stepBounds(x, box, bounds);
+        // Only the constraints a step within the box can bring below minMargin (the others stay
+        // satisfied by any such step, so they cannot bind).
+        model_->nearConstraints(x, box, minMargin, ConstraintLimit::Safe, near_);
         for (std::size_t c = 0; c < n; ++c)
             box[c] *= weights_[c];
-        halfSpaces_.clear();
         rows_.clear();
-        for (std::size_t j = 0; j < k; ++j)
+        for (const auto &e : near_)
+            rows_.push_back(e.index);
+        model_->gradientsOf(x, rows_, gradients_, offsets_);
+        halfSpaces_.resize(rows_.size());
+        for (std::size_t r = 0; r < rows_.size(); ++r)
         {
-            if (margins[j] >= bounds[j] + minMargin)
-                continue;  // no step within the box can reach this constraint
-            gradient_.clear();
-            model_->gradient(x, j, gradient_);
             // Merge repeated indices; a_k in scaled coordinates is grad / W.
-            for (const auto &e : gradient_)
-                dense_[e.index] += e.value;
-            PolytopeProjection::HalfSpace h;
-            for (const auto &e : gradient_)
-                if (dense_[e.index] != 0.0)
+            PolytopeProjection::HalfSpace &h = halfSpaces_[r];
+            h.a.clear();
+            for (std::size_t e = offsets_[r]; e < offsets_[r + 1]; ++e)
+                dense_[gradients_[e].index] += gradients_[e].value;
+            for (std::size_t e = offsets_[r]; e < offsets_[r + 1]; ++e)
+            {
+                const std::size_t c = gradients_[e].index;
+                if (dense_[c] != 0.0)
                 {
-                    h.a.push_back({e.index, dense_[e.index] / weights_[e.index]});
-                    dense_[e.index] = 0.0;
+                    h.a.push_back({c, dense_[c] / weights_[c]});
+                    dense_[c] = 0.0;
                 }
+            }
             // Linearized margin after the step >= buffer: a violated or touching constraint is pushed
             // to minMargin; the others keep a buffer below their margin, so that dx = 0 stays
             // feasible for them and the program is never empty because of them.
+            const double margin = near_[r].margin, bound = near_[r].bound;
             const double buffer =
-                margins[j] < minMargin
+                margin < minMargin
                     ? minMargin
-                    : std::min(std::isfinite(bounds[j]) ? bufferFraction * bounds[j] : 0.0, 0.5 * margins[j]);
-            h.b = buffer - margins[j];
-            halfSpaces_.push_back(std::move(h));
-            rows_.push_back(j);
+                    : std::min(std::isfinite(bound) ? bufferFraction * bound : 0.0, 0.5 * margin);
+            h.b = buffer - margin;
         }
-        // Warm start from the constraints active at the previous step.
-        rowMultipliers_.resize(static_cast<Eigen::Index>(rows_.size()));
-        for (std::size_t r = 0; r < rows_.size(); ++r)
-            rowMultipliers_[r] = lastMultipliers[rows_[r]];
+        // Warm start from the constraints active at the previous step (both row lists ascend).
+        rowMultipliers_.setZero(static_cast<Eigen::Index>(rows_.size()));
+        for (std::size_t r = 0, q = 0; r < rows_.size() && q < last.rows.size();)
+        {
+            if (last.rows[q] < rows_[r])
+                ++q;
+            else if (rows_[r] < last.rows[q])
+                ++r;
+            else
+                rowMultipliers_[static_cast<Eigen::Index>(r++)] = last.values[static_cast<Eigen::Index>(q++)];
+        }
         // Aim at most targetReach step boxes ahead along delta: projecting the far target itself would
         // bind linearizations far outside where they hold (and make most of them active).
         Eigen::VectorXd aim = weights_.cwiseProduct(delta);
@@ -81,10 +90,9 @@ namespace ompl_formation
             if (std::abs(aim[c]) > targetReach * box[c])
                 reach = std::min(reach, targetReach * box[c] / std::abs(aim[c]));
         aim *= reach;
-        projection_.project(aim, halfSpaces_, y, &rowMultipliers_);
-        lastMultipliers.setZero();
-        for (std::size_t r = 0; r < rows_.size(); ++r)
-            lastMultipliers[rows_[r]] = rowMultipliers_[r];
+        projection_.project(aim, halfSpaces_, y, &rowMultipliers_, &ptc);
+        last.rows = rows_;
+        last.values = rowMultipliers_;
         // Scale into the step box (in scaled coordinates): the segment from 0 stays feasible.
         double alpha = 1.0;
         for (std::size_t c = 0; c < n; ++c)
@@ -93,17 +101,18 @@ namespace ompl_formation
         dx = alpha * y.cwiseQuotient(weights_);
     }
 
-    bool PotentialConnector::correct(ob::State *state, double scale)
+    bool PotentialConnector::correct(ob::State *state, double scale,
+                                     const ob::PlannerTerminationCondition &ptc)
     {
         const std::size_t n = model_->tangentDimension();
         const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
         Eigen::VectorXd dc(n);
-        for (unsigned int iteration = 0; iteration < correctorIterations; ++iteration)
+        for (unsigned int iteration = 0; iteration < correctorIterations && !ptc; ++iteration)
         {
             if (model_->smallestMargin(state, ConstraintLimit::Safe) >= 0.0)
                 return true;
             // The smallest move (in the weighted norm) that restores the linearized margins.
-            solveStep(state, zero, scale, dc, correctorMultipliers_);
+            solveStep(state, zero, scale, dc, correctorMultipliers_, ptc);
             model_->retract(state, dc, state);
         }
         return model_->smallestMargin(state, ConstraintLimit::Safe) >= 0.0;
@@ -118,8 +127,8 @@ namespace ompl_formation
         for (std::size_t c = 0; c < n; ++c)
             weights_[c] = model_->isRotational(c) ? std::max(ka_, 1e-6) : 1.0;
         dense_.setZero(n);
-        predictorMultipliers_.setZero(model_->numConstraints());
-        correctorMultipliers_.setZero(model_->numConstraints());
+        predictorMultipliers_ = {};
+        correctorMultipliers_ = {};
         Eigen::VectorXd delta(n), dx(n), after(n);
         const ob::State *current = from;
         ob::State *candidate = si_->allocState();
@@ -130,9 +139,9 @@ namespace ompl_formation
             model_->localCoordinates(current, target, delta);
             const double before = weights_.cwiseProduct(delta).norm();
             bool accepted = false;
-            for (double scale = 1.0; scale >= 0.25 && !accepted; scale *= 0.5)
+            for (double scale = 1.0; scale >= 0.25 && !accepted && !ptc; scale *= 0.5)
             {
-                solveStep(current, delta, scale, dx, predictorMultipliers_);
+                solveStep(current, delta, scale, dx, predictorMultipliers_, ptc);
                 const bool arrives = (dx - delta).lpNorm<Eigen::Infinity>() <= 1e-12 * (1.0 + delta.norm());
                 if (arrives)
                     si_->copyState(candidate, target);
@@ -140,7 +149,7 @@ namespace ompl_formation
                 {
                     model_->retract(current, dx, candidate);
                     // The linearization may leave the safe set on curved boundaries: pull back.
-                    correct(candidate, scale);
+                    correct(candidate, scale, ptc);
                 }
                 model_->localCoordinates(candidate, target, after);
                 const double remaining = arrives ? 0.0 : weights_.cwiseProduct(after).norm();

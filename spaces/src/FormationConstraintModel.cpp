@@ -1,6 +1,12 @@
 #include "ompl_formation/spaces/FormationConstraintModel.h"
 
+#include "ompl_formation/spaces/SpatialGrid.h"
+
+#include <algorithm>
 #include <cassert>
+#include <cmath>
+#include <limits>
+#include <tuple>
 
 namespace ob = ompl::base;
 
@@ -14,12 +20,239 @@ namespace ompl_formation
             thread_local FormationSnapshot snapshots[2];
             return snapshots[which];
         }
+
+        /** A grid reach a little above \a reach, so that rounding in the grid's box arithmetic
+            never leaves out a pair at exactly the reach; and > 0, which the grid needs (a
+            non-positive reach still finds the overlapping boxes). */
+        double gridReach(double reach)
+        {
+            return std::max(reach, 1e-9) * (1.0 + 1e-12) + 1e-12;
+        }
+
+        /** Per-thread scratch of the screens. */
+        struct ScreenScratch
+        {
+            SpatialGrid grid;
+            std::vector<Eigen::AlignedBox3d> boxes;
+            std::vector<std::pair<unsigned int, unsigned int>> pairs;
+            std::vector<double> translation, rotation;
+        };
+
+        ScreenScratch &screenScratch()
+        {
+            thread_local ScreenScratch scratch;
+            return scratch;
+        }
+
+        /** Point boxes at the positions of \a s grown by \a grow[i] (none when empty). */
+        void pointBoxes(const FormationSnapshot &s, const std::vector<double> *grow,
+                        std::vector<Eigen::AlignedBox3d> &boxes)
+        {
+            boxes.resize(s.position.size());
+            for (std::size_t i = 0; i < boxes.size(); ++i)
+            {
+                const double g = grow != nullptr ? (*grow)[i] : 0.0;
+                boxes[i] = Eigen::AlignedBox3d(s.position[i].array() - g, s.position[i].array() + g);
+            }
+        }
     }  // namespace
 
     FormationConstraintModel::FormationConstraintModel(FormationStateSpacePtr space,
                                                        std::vector<FormationConstraintPtr> constraints)
         : space_(std::move(space)), constraints_(std::move(constraints))
     {
+        const unsigned int n = space_->getNumSpacecraft();
+        std::vector<std::tuple<unsigned int, unsigned int, std::size_t>> screened;
+        for (std::size_t k = 0; k < constraints_.size(); ++k)
+        {
+            const double d = constraints_[k]->screeningDistance();
+            const std::vector<unsigned int> sc = constraints_[k]->spacecraft();
+            if (std::isfinite(d) && sc.size() == 2 && sc[0] != sc[1] && sc[0] < n && sc[1] < n)
+            {
+                screened.emplace_back(std::min(sc[0], sc[1]), std::max(sc[0], sc[1]), k);
+                maxScreeningDistance_ = std::max(maxScreeningDistance_, d);
+            }
+            else
+                unscreened_.push_back(k);
+        }
+        std::sort(screened.begin(), screened.end());
+        pairStart_.assign(n + 1, 0);
+        for (const auto &e : screened)
+            ++pairStart_[std::get<0>(e) + 1];
+        for (unsigned int i = 0; i < n; ++i)
+            pairStart_[i + 1] += pairStart_[i];
+        for (const auto &e : screened)
+        {
+            pairPartner_.push_back(std::get<1>(e));
+            pairConstraint_.push_back(std::get<2>(e));
+        }
+    }
+
+    template <typename F>
+    void FormationConstraintModel::forClosePairs(const std::vector<Eigen::AlignedBox3d> &boxes, double reach,
+                                                 F &&f) const
+    {
+        if (pairConstraint_.empty())
+            return;
+        ScreenScratch &scratch = screenScratch();
+        scratch.grid.closePairs(boxes, gridReach(reach), scratch.pairs);
+        for (const auto &[i, j] : scratch.pairs)
+        {
+            const auto first = pairPartner_.begin() + static_cast<std::ptrdiff_t>(pairStart_[i]);
+            const auto last = pairPartner_.begin() + static_cast<std::ptrdiff_t>(pairStart_[i + 1]);
+            for (auto it = std::lower_bound(first, last, j); it != last && *it == j; ++it)
+                f(pairConstraint_[static_cast<std::size_t>(it - pairPartner_.begin())], i, j);
+        }
+    }
+
+    void FormationConstraintModel::nearConstraints(const ob::State *state,
+                                                   const Eigen::Ref<const Eigen::VectorXd> &box, double reach,
+                                                   ConstraintLimit limit,
+                                                   std::vector<NearConstraint> &out) const
+    {
+        out.clear();
+        FormationSnapshot &s = scratch(0);
+        s.assign(*space_, state);
+        const unsigned int n = space_->getNumSpacecraft();
+        ScreenScratch &sc = screenScratch();
+        sc.translation.resize(n);
+        sc.rotation.resize(n);
+        for (unsigned int i = 0; i < n; ++i)
+        {
+            sc.translation[i] = box.segment<3>(6 * i).norm();
+            sc.rotation[i] = box.segment<3>(6 * i + 3).norm();
+        }
+        const auto consider = [&](std::size_t k, unsigned int, unsigned int)
+        {
+            const double m = constraints_[k]->margin(s, limit);
+            const double b = constraints_[k]->stepBound(s, sc.translation, sc.rotation);
+            if (m < b + reach)
+                out.push_back({k, m, b});
+        };
+        for (const std::size_t k : unscreened_)
+            consider(k, 0, 0);
+        // Spacecraft i moves by at most translation[i] within the box, so a pair whose grown boxes
+        // are D + reach apart keeps margin >= d - D >= translation[i] + translation[j] + reach.
+        pointBoxes(s, &sc.translation, sc.boxes);
+        forClosePairs(sc.boxes, maxScreeningDistance_ + reach, consider);
+        std::sort(out.begin(), out.end(),
+                  [](const NearConstraint &a, const NearConstraint &b) { return a.index < b.index; });
+    }
+
+    void FormationConstraintModel::motionConstraints(const ob::State *from, const ob::State *to, double reach,
+                                                     ConstraintLimit, std::vector<std::size_t> &out) const
+    {
+        out = unscreened_;
+        if (!pairConstraint_.empty())
+        {
+            const unsigned int n = space_->getNumSpacecraft();
+            ScreenScratch &sc = screenScratch();
+            sc.boxes.resize(n);
+            for (unsigned int i = 0; i < n; ++i)
+            {
+                // The direct motion is a straight line in position (Eq. 2.17): it stays in this box.
+                sc.boxes[i] = Eigen::AlignedBox3d(space_->getPosition(from, i));
+                sc.boxes[i].extend(Eigen::Vector3d(space_->getPosition(to, i)));
+            }
+            forClosePairs(
+                sc.boxes, maxScreeningDistance_ + reach,
+                [&](std::size_t k, unsigned int i, unsigned int j)
+                {
+                    // Exact smallest distance of the linear relative motion d(t) = d0 + t dd, t in [0, 1].
+                    const Eigen::Vector3d d0 = space_->getPosition(from, i) - space_->getPosition(from, j);
+                    const Eigen::Vector3d dd = space_->getPosition(to, i) - space_->getPosition(to, j) - d0;
+                    const double dd2 = dd.squaredNorm();
+                    const double t = dd2 > 0.0 ? std::clamp(-d0.dot(dd) / dd2, 0.0, 1.0) : 0.0;
+                    const double dmin = (d0 + t * dd).norm();
+                    const double rounding = 1e-9 * (1.0 + d0.norm() + std::sqrt(dd2));
+                    if (dmin - constraints_[k]->screeningDistance() < reach + rounding)
+                        out.push_back(k);
+                });
+            std::sort(out.begin(), out.end());
+        }
+    }
+
+    void FormationConstraintModel::marginsOf(const ob::State *state, ConstraintLimit limit,
+                                             const std::vector<std::size_t> &indices,
+                                             Eigen::Ref<Eigen::VectorXd> out) const
+    {
+        FormationSnapshot &s = scratch(0);
+        s.assign(*space_, state);
+        for (std::size_t r = 0; r < indices.size(); ++r)
+            out[static_cast<Eigen::Index>(r)] = constraints_[indices[r]]->margin(s, limit);
+    }
+
+    void FormationConstraintModel::rateBoundsOf(const ob::State *from, const ob::State *to,
+                                                const std::vector<std::size_t> &indices,
+                                                Eigen::Ref<Eigen::VectorXd> out) const
+    {
+        FormationSnapshot &a = scratch(0);
+        FormationSnapshot &b = scratch(1);
+        a.assign(*space_, from);
+        b.assign(*space_, to);
+        thread_local FormationMotion motion;
+        motion.assign(a, b);
+        for (std::size_t r = 0; r < indices.size(); ++r)
+            out[static_cast<Eigen::Index>(r)] = constraints_[indices[r]]->rateBound(motion);
+    }
+
+    void FormationConstraintModel::gradientsOf(const ob::State *state,
+                                               const std::vector<std::size_t> &indices,
+                                               std::vector<GradientEntry> &entries,
+                                               std::vector<std::size_t> &offsets) const
+    {
+        FormationSnapshot &s = scratch(0);
+        s.assign(*space_, state);
+        entries.clear();
+        offsets.assign(1, 0);
+        for (const std::size_t k : indices)
+        {
+            constraints_[k]->gradient(s, AttitudeCoordinates::RotationVector, entries, 0);
+            offsets.push_back(entries.size());
+        }
+    }
+
+    double FormationConstraintModel::smallestMargin(const ob::State *state, ConstraintLimit limit,
+                                                    std::size_t *which) const
+    {
+        FormationSnapshot &s = scratch(0);
+        s.assign(*space_, state);
+        double best = std::numeric_limits<double>::infinity();
+        std::size_t arg = constraints_.size();
+        const auto consider = [&](std::size_t k, unsigned int, unsigned int)
+        {
+            const double m = constraints_[k]->margin(s, limit);
+            if (m < best || (m == best && k < arg))
+            {
+                best = m;
+                arg = k;
+            }
+        };
+        for (const std::size_t k : unscreened_)
+            consider(k, 0, 0);
+        if (!pairConstraint_.empty())
+        {
+            ScreenScratch &sc = screenScratch();
+            pointBoxes(s, nullptr, sc.boxes);
+            Eigen::AlignedBox3d all;
+            for (const auto &b : sc.boxes)
+                all.extend(b);
+            const double extent = all.sizes().maxCoeff();
+            // A pair left out by a grid of reach D + r has margin >= d - D >= r: the smallest margin
+            // is exact once it is below r. Without other constraints, r doubles until it is, or
+            // until the reach spans every spacecraft (then every pair was evaluated).
+            double r = std::isfinite(best) ? best : maxScreeningDistance_;
+            while (true)
+            {
+                forClosePairs(sc.boxes, maxScreeningDistance_ + r, consider);
+                if (best <= r || maxScreeningDistance_ + r > extent)
+                    break;
+                r = 2.0 * std::max(r, 1.0) + maxScreeningDistance_;
+            }
+        }
+        if (which != nullptr)
+            *which = arg;
+        return best;
     }
 
     void FormationConstraintModel::margins(const FormationSnapshot &snapshot, ConstraintLimit limit,

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 namespace ob = ompl::base;
 
@@ -14,6 +15,10 @@ namespace ompl_formation
                                                        ConstraintModelPtr model)
         : ob::MotionValidator(si), model_(std::move(model))
     {
+        // Above every floor and every safe level of the certification (see certify()).
+        screeningReach_ = absoluteFloor;
+        for (std::size_t c = 0; c < model_->numConstraints(); ++c)
+            screeningReach_ = std::max(screeningReach_, model_->safetyGap(c) + 1e-12);
     }
 
     void FormationMotionValidator::setMaxChecks(unsigned long checks)
@@ -26,16 +31,24 @@ namespace ompl_formation
     double FormationMotionValidator::certify(const ob::State *s1, const ob::State *s2, ob::State *work,
                                              double *lastGood) const
     {
-        const std::size_t k = model_->numConstraints();
         *lastGood = 0.0;
+        if (model_->numConstraints() == 0)
+            return 1.0;
+        // Only the constraints that can come within reach of their floor or safe level on this
+        // motion are stepped through; the model proves that the others stay above reach on all of
+        // [0, 1], so at every point they pass both tests below.
+        thread_local std::vector<std::size_t> rows;
+        model_->motionConstraints(s1, s2, screeningReach_, ConstraintLimit::True, rows);
+        const Eigen::Index k = static_cast<Eigen::Index>(rows.size());
         if (k == 0)
             return 1.0;
         Eigen::VectorXd rates(k), margins(k), floors(k), safe(k);
-        model_->rateBounds(s1, s2, rates);
-        for (std::size_t c = 0; c < k; ++c)
+        model_->rateBoundsOf(s1, s2, rows, rates);
+        for (Eigen::Index c = 0; c < k; ++c)
         {
-            floors[c] = std::max(absoluteFloor, gapFraction * model_->safetyGap(c));
-            safe[c] = model_->safetyGap(c) + 1e-12;  // true margin at which the safe one is >= 0
+            const double gap = model_->safetyGap(rows[static_cast<std::size_t>(c)]);
+            floors[c] = std::max(absoluteFloor, gapFraction * gap);
+            safe[c] = gap + 1e-12;  // true margin at which the safe one is >= 0
         }
         const ob::StateSpacePtr &space = si_->getStateSpace();
         const ob::PlannerTerminationCondition *ptc = ptc_.load();
@@ -45,11 +58,11 @@ namespace ompl_formation
         {
             if (checks > maxChecks_ || (checks % 256 == 0 && ptc != nullptr && (*ptc)()))
                 return t;
-            model_->margins(current, ConstraintLimit::True, margins);
+            model_->marginsOf(current, ConstraintLimit::True, rows, margins);
             ++checkedStates_;
             double step = std::numeric_limits<double>::infinity();
             bool keepsSafe = true;
-            for (std::size_t c = 0; c < k; ++c)
+            for (Eigen::Index c = 0; c < k; ++c)
             {
                 if (margins[c] < floors[c])
                     return t;

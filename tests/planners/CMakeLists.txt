@@ -1,3 +1,4 @@
 formation_add_test(test_polytope_projection PolytopeProjectionTest.cpp)
 formation_add_test(test_connector_rrt ConnectorRRTTest.cpp)
 formation_add_test(test_planner_registry PlannerRegistryTest.cpp)
+formation_add_test(test_potential_connector PotentialConnectorTest.cpp)

@@ -72,3 +72,119 @@ TEST_CASE("random programs: KKT conditions hold", "[projection]")
         }
     }
 }
+
+namespace
+{
+    /** A crowd-like program: \a groups independent chains of \a perGroup collision-like rows
+        (each row +u on one spacecraft, -u on the next), 3 coordinates per spacecraft. */
+    std::vector<PolytopeProjection::HalfSpace> chains(int groups, int perGroup, unsigned int seed,
+                                                      Eigen::VectorXd &p)
+    {
+        std::srand(seed);
+        const int perChain = perGroup + 1;
+        p = 2.0 * Eigen::VectorXd::Random(3 * groups * perChain);
+        std::vector<PolytopeProjection::HalfSpace> hs;
+        for (int g = 0; g < groups; ++g)
+            for (int r = 0; r < perGroup; ++r)
+            {
+                const std::size_t i = static_cast<std::size_t>(g * perChain + r), j = i + 1;
+                const Eigen::Vector3d u = Eigen::Vector3d::Random().normalized();
+                PolytopeProjection::HalfSpace h;
+                for (std::size_t k = 0; k < 3; ++k)
+                {
+                    h.a.push_back({3 * i + k, u[static_cast<Eigen::Index>(k)]});
+                    h.a.push_back({3 * j + k, -u[static_cast<Eigen::Index>(k)]});
+                }
+                h.b = -0.2 * std::abs(Eigen::VectorXd::Random(1)[0]);  // 0 feasible
+                hs.push_back(h);
+            }
+        return hs;
+    }
+}  // namespace
+
+TEST_CASE("independent blocks: one program each, the same projection as solved whole", "[projection]")
+{
+    Eigen::VectorXd p;
+    const auto hs = chains(12, 5, 5, p);
+    PolytopeProjection blocks, whole;
+    whole.setDenseLimit(1000);  // the textbook method on each block
+    Eigen::VectorXd y1, y2;
+    blocks.project(p, hs, y1);
+    whole.project(p, hs, y2);
+    CHECK(blocks.getBlockCount() == 12u);
+    CHECK(blocks.getLargestBlock() == 5u);
+    CHECK((y1 - y2).lpNorm<Eigen::Infinity>() < 1e-12);
+}
+
+TEST_CASE("a crowd: the many-at-once path gives the textbook projection, in memory linear in the rows",
+          "[projection]")
+{
+    // One block of 400 rows (a chain through 401 spacecraft), solved by the crowd path (dense limit
+    // 16) and by one constraint at a time with dense factorizations (dense limit above the size).
+    Eigen::VectorXd p;
+    const auto hs = chains(1, 400, 9, p);
+    PolytopeProjection crowd, textbook;
+    crowd.setDenseLimit(16);
+    textbook.setDenseLimit(100000);
+    Eigen::VectorXd y1, y2, l1, l2;
+    crowd.project(p, hs, y1, &l1);
+    textbook.project(p, hs, y2, &l2);
+    CHECK(crowd.getBlockCount() == 1u);
+    CHECK((y1 - y2).lpNorm<Eigen::Infinity>() < 1e-9);
+    CHECK(l1.minCoeff() >= 0.0);
+    // Feasible: a^T y >= b on every row, and the stored entries are the rows' 6 entries twice.
+    for (const auto &h : hs)
+    {
+        double ay = 0.0;
+        for (const auto &e : h.a)
+            ay += e.value * y1[static_cast<Eigen::Index>(e.index)];
+        CHECK(ay >= h.b - 1e-9);
+    }
+    CHECK(crowd.getStoredEntries() == 2u * 6u * hs.size());
+}
+
+TEST_CASE("many rows on the same coordinates need no m x m matrix", "[projection]")
+{
+    // 20,000 half-spaces on the same 3 coordinates (an m x m Gram matrix would be 3.2 GB): the
+    // projection of (2, 2, 2) onto y_k <= 1 repeated, and random tangent planes of the unit ball
+    // that do not bind. Only the rows are stored.
+    std::vector<PolytopeProjection::HalfSpace> hs;
+    std::srand(4);
+    for (int k = 0; k < 20000; ++k)
+    {
+        if (k < 3)
+        {
+            hs.push_back({{{static_cast<std::size_t>(k), -1.0}}, -1.0});
+            continue;
+        }
+        const Eigen::Vector3d u = Eigen::Vector3d::Random().normalized();
+        hs.push_back(
+            {{{0, -u.x()}, {1, -u.y()}, {2, -u.z()}}, -4.0});  // u^T y <= 4: holds at p and at (1, 1, 1)
+    }
+    PolytopeProjection projection;
+    Eigen::VectorXd y;
+    projection.project(Eigen::Vector3d(2, 2, 2), hs, y);
+    CHECK(y.isApprox(Eigen::Vector3d(1, 1, 1), 1e-12));
+    CHECK(projection.getBlockCount() == 1u);
+    CHECK(projection.getStoredEntries() <= 2u * 3u * hs.size());
+}
+
+TEST_CASE("the termination condition stops the projection between changes", "[projection]")
+{
+    Eigen::VectorXd p;
+    const auto hs = chains(1, 300, 13, p);
+    PolytopeProjection projection;
+    unsigned int polls = 0;
+    const ompl::base::PlannerTerminationCondition stopAfterOne([&] { return ++polls > 1; });
+    Eigen::VectorXd y, lambda;
+    projection.project(p, hs, y, &lambda, &stopAfterOne);
+    CHECK(polls == 2u);  // polled before every round of changes, stopped at the first true
+    CHECK(lambda.minCoeff() >= 0.0);
+    // Unstopped, the same program needs more rounds than the one allowed.
+    unsigned int rounds = 0;
+    const ompl::base::PlannerTerminationCondition never([&] { return ++rounds == 0u; });
+    PolytopeProjection unstopped;
+    Eigen::VectorXd y2;
+    unstopped.project(p, hs, y2, nullptr, &never);
+    CHECK(rounds > 2u);
+}
