@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include <map>
 #include <vector>
 
 namespace ompl_formation
@@ -89,6 +90,10 @@ namespace ompl_formation
             void reset(std::size_t n);
             std::size_t find(std::size_t k);
             void unite(std::size_t a, std::size_t b);
+            /** \brief Numbers the groups of the \a members (all where nullptr) in the order of their
+                smallest member: groupOf[k], localOf[k] (position in its group), groupRows[g]. */
+            void number(const std::vector<bool> *members, std::vector<std::size_t> &groupOf,
+                        std::vector<std::size_t> &localOf, std::vector<std::vector<std::size_t>> &groupRows);
         };
 
         /** \brief One block of rows that share coordinates only among themselves, in local indices:
@@ -119,7 +124,12 @@ namespace ompl_formation
         std::size_t blockCount_{0}, largestBlock_{0};
         std::vector<Block> blocks_;
         Groups groups_;
-        std::vector<std::size_t> groupOf_, localOf_;
+        std::vector<std::size_t> groupOf_, localOf_, touched_;
+        std::vector<std::vector<GradientEntry>> passiveColumns_;
+        /** \brief Minimizers of the passive groups solved in this block, by their rows. */
+        std::map<std::vector<std::size_t>, Eigen::VectorXd> memo_;
+        std::size_t memoEntries_{0};
+        std::vector<const Eigen::VectorXd *> cached_;
         std::vector<std::vector<std::size_t>> groupRows_;
         std::vector<std::vector<Eigen::Triplet<double>>> triplets_;
     };

@@ -243,11 +243,8 @@ def cube_corners(half, rot_z_deg=0.0):
     return [qrot(q, scale(r, half)) for r in reps]
 
 
-def antipodal_sphere(n_pairs, radius, iterations=400):
-    """n_pairs points p_k whose set {p_k, -p_k} is spread evenly over a sphere (deterministic).
-
-    Start: the upper half of a Fibonacci sphere of 2*n_pairs points; then repulsion steps acting on
-    all 2*n_pairs points with the antipodal symmetry kept exactly."""
+def fibonacci_half(n_pairs):
+    """The upper half of a Fibonacci sphere of 2 * n_pairs points (unit vectors, deterministic)."""
     n = 2 * n_pairs
     ga = math.pi * (3 - math.sqrt(5))
     pts = []
@@ -255,6 +252,15 @@ def antipodal_sphere(n_pairs, radius, iterations=400):
         z = 1 - (2 * k + 1) / n
         r = math.sqrt(1 - z * z)
         pts.append([r * math.cos(k * ga), r * math.sin(k * ga), z])
+    return pts
+
+
+def antipodal_sphere(n_pairs, radius, iterations=400):
+    """n_pairs points p_k whose set {p_k, -p_k} is spread evenly over a sphere (deterministic).
+
+    Start: the upper half of a Fibonacci sphere of 2*n_pairs points; then repulsion steps acting on
+    all 2*n_pairs points with the antipodal symmetry kept exactly."""
+    pts = fibonacci_half(n_pairs)
     step = 0.02
     for _ in range(iterations):
         allp = pts + [scale(p, -1) for p in pts]
@@ -517,18 +523,6 @@ def diagonal_to_star(n, outdir, rnd):
 
 # ----------------------------------------------------------------------------- swarm scaling family
 SWARM_RADIUS = 2.0              # collision radius of the swarm_N files (issue 19's measurements)
-
-
-def fibonacci_half(n_pairs):
-    """The upper half of a Fibonacci sphere of 2 * n_pairs points (unit vectors, deterministic)."""
-    n = 2 * n_pairs
-    ga = math.pi * (3 - math.sqrt(5))
-    pts = []
-    for k in range(n_pairs):
-        z = 1 - (2 * k + 1) / n
-        r = math.sqrt(1 - z * z)
-        pts.append([r * math.cos(k * ga), r * math.sin(k * ga), z])
-    return pts
 
 
 def swarm(n, outdir):

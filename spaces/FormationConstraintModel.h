@@ -82,6 +82,9 @@ namespace ompl_formation
                      Eigen::Ref<Eigen::VectorXd> out) const;
 
       private:
+        /** \brief The direct motion from \a from to \a to (a per-thread scratch). */
+        const FormationMotion &motionOf(const ompl::base::State *from, const ompl::base::State *to) const;
+
         /** \brief Calls \a f(k) for every screened constraint k of the pairs whose boxes (one per
             spacecraft) a SpatialGrid finds closer than \a reach. */
         template <typename F>

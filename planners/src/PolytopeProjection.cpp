@@ -10,6 +10,12 @@
 
 namespace ompl_formation
 {
+    namespace
+    {
+        /** Smallest passive group whose minimizer is kept for reuse within a block. */
+        constexpr std::size_t memoMinimum = 8;
+    }  // namespace
+
     void PolytopeProjection::Groups::reset(std::size_t n)
     {
         parent.resize(n);
@@ -29,6 +35,31 @@ namespace ompl_formation
         b = find(b);
         if (a != b)
             parent[std::max(a, b)] = std::min(a, b);
+    }
+
+    void PolytopeProjection::Groups::number(const std::vector<bool> *members,
+                                            std::vector<std::size_t> &groupOf,
+                                            std::vector<std::size_t> &localOf,
+                                            std::vector<std::vector<std::size_t>> &groupRows)
+    {
+        const std::size_t s = parent.size();
+        groupOf.assign(s, s);
+        localOf.assign(s, 0);
+        groupRows.clear();
+        for (std::size_t k = 0; k < s; ++k)
+            if (members == nullptr || (*members)[k])
+            {
+                const std::size_t root = find(k);
+                if (root == k)
+                {
+                    groupOf[k] = groupRows.size();
+                    groupRows.emplace_back();
+                }
+                else
+                    groupOf[k] = groupOf[root];  // root < k: numbered already
+                localOf[k] = groupRows[groupOf[k]].size();
+                groupRows[groupOf[k]].push_back(k);
+            }
     }
 
     void PolytopeProjection::Block::hessianTimes(const Eigen::VectorXd &l, Eigen::VectorXd &u,
@@ -62,65 +93,79 @@ namespace ompl_formation
                                           double regularization, Eigen::VectorXd &z)
     {
         // Group the passive rows through the coordinates they share, and accumulate each group's
-        // H_PP = A_P A_P^T per coordinate (memory: the products of rows that share a coordinate).
+        // H_PP = A_P A_P^T per coordinate (memory: the products of passive rows that share a
+        // coordinate); work proportional to the passive rows' entries, not the block's.
         const std::size_t s = block.rows.size();
+        if (passiveColumns_.size() < block.coordinates)
+            passiveColumns_.resize(block.coordinates);
+        touched_.clear();
         groups_.reset(s);
-        for (std::size_t col = 0; col < block.coordinates; ++col)
-        {
-            std::size_t first = s;
-            for (std::size_t e = block.columnStart[col]; e < block.columnStart[col + 1]; ++e)
-                if (passive[block.columnEntries[e].index])
-                {
-                    if (first == s)
-                        first = block.columnEntries[e].index;
-                    else
-                        groups_.unite(first, block.columnEntries[e].index);
-                }
-        }
-        groupOf_.assign(s, s);
-        localOf_.assign(s, 0);
-        groupRows_.clear();
         for (std::size_t k = 0; k < s; ++k)
             if (passive[k])
-            {
-                const std::size_t root = groups_.find(k);
-                if (root == k)
+                for (std::size_t e = block.rowStart[k]; e < block.rowStart[k + 1]; ++e)
                 {
-                    groupOf_[k] = groupRows_.size();
-                    groupRows_.emplace_back();
+                    auto &column = passiveColumns_[block.rowEntries[e].index];
+                    if (column.empty())
+                        touched_.push_back(block.rowEntries[e].index);
+                    else
+                        groups_.unite(column.front().index, k);
+                    column.push_back({k, block.rowEntries[e].value});
                 }
-                else
-                    groupOf_[k] = groupOf_[root];
-                localOf_[k] = groupRows_[groupOf_[k]].size();
-                groupRows_[groupOf_[k]].push_back(k);
+        groups_.number(&passive, groupOf_, localOf_, groupRows_);
+        // A group whose rows did not change since an earlier solve of this block has the same
+        // minimizer (A and c are fixed within a block): one change of the active set refactors only
+        // the group it touched.
+        if (memoEntries_ > 8 * s + 1024)
+        {
+            memo_.clear();  // bounded: linear in the block
+            memoEntries_ = 0;
+        }
+        const std::size_t groupCount = groupRows_.size();
+        cached_.assign(groupCount, nullptr);
+        for (std::size_t g = 0; g < groupCount; ++g)
+            if (groupRows_[g].size() >= memoMinimum)
+            {
+                const auto it = memo_.find(groupRows_[g]);
+                if (it != memo_.end())
+                    cached_[g] = &it->second;
             }
-        triplets_.resize(groupRows_.size());
-        for (std::size_t g = 0; g < groupRows_.size(); ++g)
+        triplets_.resize(groupCount);
+        for (std::size_t g = 0; g < groupCount; ++g)
         {
             triplets_[g].clear();
+            if (cached_[g] != nullptr)
+                continue;
             for (std::size_t i = 0; i < groupRows_[g].size(); ++i)
                 triplets_[g].emplace_back(static_cast<int>(i), static_cast<int>(i), regularization);
         }
-        for (std::size_t col = 0; col < block.coordinates; ++col)
-            for (std::size_t a = block.columnStart[col]; a < block.columnStart[col + 1]; ++a)
+        std::sort(touched_.begin(), touched_.end());  // per coordinate in increasing order
+        for (const std::size_t col : touched_)
+        {
+            auto &column = passiveColumns_[col];
+            const std::size_t g = groupOf_[column.front().index];
+            auto &t = triplets_[g];
+            if (cached_[g] != nullptr)
             {
-                const GradientEntry &ea = block.columnEntries[a];
-                if (!passive[ea.index])
-                    continue;
-                auto &t = triplets_[groupOf_[ea.index]];
-                for (std::size_t b = block.columnStart[col]; b < block.columnStart[col + 1]; ++b)
-                {
-                    const GradientEntry &eb = block.columnEntries[b];
-                    if (passive[eb.index])
-                        t.emplace_back(static_cast<int>(localOf_[ea.index]),
-                                       static_cast<int>(localOf_[eb.index]), ea.value * eb.value);
-                }
+                column.clear();
+                continue;
             }
+            for (const auto &ea : column)
+                for (const auto &eb : column)
+                    t.emplace_back(static_cast<int>(localOf_[ea.index]), static_cast<int>(localOf_[eb.index]),
+                                   ea.value * eb.value);
+            column.clear();
+        }
         z.setZero(static_cast<Eigen::Index>(s));
         for (std::size_t g = 0; g < groupRows_.size(); ++g)
         {
             const auto &members = groupRows_[g];
             const Eigen::Index size = static_cast<Eigen::Index>(members.size());
+            if (cached_[g] != nullptr)
+            {
+                for (Eigen::Index i = 0; i < size; ++i)
+                    z[static_cast<Eigen::Index>(members[static_cast<std::size_t>(i)])] = (*cached_[g])[i];
+                continue;
+            }
             Eigen::VectorXd cs(size), zg;
             for (Eigen::Index i = 0; i < size; ++i)
                 cs[i] = -block.c[static_cast<Eigen::Index>(members[static_cast<std::size_t>(i)])];
@@ -145,6 +190,11 @@ namespace ompl_formation
             }
             for (Eigen::Index i = 0; i < size; ++i)
                 z[static_cast<Eigen::Index>(members[static_cast<std::size_t>(i)])] = zg[i];
+            if (members.size() >= memoMinimum)
+            {
+                memoEntries_ += members.size();
+                memo_.emplace(members, std::move(zg));
+            }
         }
     }
 
@@ -154,6 +204,8 @@ namespace ompl_formation
     {
         const std::size_t m = block.rows.size();
         const bool batch = m > denseLimit_;
+        memo_.clear();
+        memoEntries_ = 0;
         std::vector<bool> passive(m, false);
         for (std::size_t k = 0; k < m; ++k)
             passive[k] = lambda[static_cast<Eigen::Index>(k)] > 0.0;
@@ -336,22 +388,10 @@ namespace ompl_formation
         // The diagonal of A A^T, for the regularization of redundant rows.
         const double regularization = 1e-14 * (1.0 + maxDiagonal);
         const double scale = 1.0 + c.cwiseAbs().maxCoeff();
-        std::vector<std::size_t> blockOf(m), localRow(m);
-        blocks_.clear();
-        for (std::size_t k = 0; k < m; ++k)
-        {
-            const std::size_t root = groups_.find(k);
-            if (root == k)
-            {
-                blockOf[k] = blocks_.size();
-                blocks_.emplace_back();
-            }
-            else
-                blockOf[k] = blockOf[root];
-            Block &b = blocks_[blockOf[k]];
-            localRow[k] = b.rows.size();
-            b.rows.push_back(static_cast<Eigen::Index>(k));
-        }
+        groups_.number(nullptr, groupOf_, localOf_, groupRows_);
+        blocks_.assign(groupRows_.size(), Block());
+        for (std::size_t b = 0; b < groupRows_.size(); ++b)
+            blocks_[b].rows.assign(groupRows_[b].begin(), groupRows_[b].end());
         // Each block's rows (CSR) and columns (CSC) in local coordinates.
         constexpr std::size_t unassigned = std::numeric_limits<std::size_t>::max();
         std::vector<std::size_t> localCoordinate(static_cast<std::size_t>(n), unassigned);

@@ -186,12 +186,7 @@ namespace ompl_formation
                                                 const std::vector<std::size_t> &indices,
                                                 Eigen::Ref<Eigen::VectorXd> out) const
     {
-        FormationSnapshot &a = scratch(0);
-        FormationSnapshot &b = scratch(1);
-        a.assign(*space_, from);
-        b.assign(*space_, to);
-        thread_local FormationMotion motion;
-        motion.assign(a, b);
+        const FormationMotion &motion = motionOf(from, to);
         for (std::size_t r = 0; r < indices.size(); ++r)
             out[static_cast<Eigen::Index>(r)] = constraints_[indices[r]]->rateBound(motion);
     }
@@ -279,8 +274,8 @@ namespace ompl_formation
         constraints_[k]->gradient(s, AttitudeCoordinates::RotationVector, out, 0);
     }
 
-    void FormationConstraintModel::rateBounds(const ob::State *from, const ob::State *to,
-                                              Eigen::Ref<Eigen::VectorXd> out) const
+    const FormationMotion &FormationConstraintModel::motionOf(const ob::State *from,
+                                                              const ob::State *to) const
     {
         FormationSnapshot &a = scratch(0);
         FormationSnapshot &b = scratch(1);
@@ -288,6 +283,13 @@ namespace ompl_formation
         b.assign(*space_, to);
         thread_local FormationMotion motion;
         motion.assign(a, b);
+        return motion;
+    }
+
+    void FormationConstraintModel::rateBounds(const ob::State *from, const ob::State *to,
+                                              Eigen::Ref<Eigen::VectorXd> out) const
+    {
+        const FormationMotion &motion = motionOf(from, to);
         for (std::size_t k = 0; k < constraints_.size(); ++k)
             out[k] = constraints_[k]->rateBound(motion);
     }
