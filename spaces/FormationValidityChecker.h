@@ -11,7 +11,9 @@ namespace ompl_formation
         holds with the safety margin (safe margin >= 0, seed 2.2.2). clearance() is the smallest safe
         margin (lengths for collisions, cosine differences for pointing). Const and thread-safe.
 
-        Works with any ConstraintModel, so the 2D examples of seed section 3.3 use it too. */
+        Works with any ConstraintModel, so the 2D examples of seed section 3.3 use it too. The margin
+        is ConstraintModel::smallestMargin(), exact; FormationConstraintModel finds it without
+        evaluating the far pairs (a check costs about N plus the close pairs). */
     class FormationValidityChecker : public ompl::base::StateValidityChecker
     {
       public:
