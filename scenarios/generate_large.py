@@ -571,6 +571,7 @@ def main():
         if len(sys.argv) < 3:
             sys.exit("usage: generate_large.py --swarm N [output_dir]")
         outdir = sys.argv[3] if len(sys.argv) > 3 else swarm_dir
+        os.makedirs(outdir, exist_ok=True)
         print("wrote", swarm(int(sys.argv[2]), outdir))
         return
     outdir = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))

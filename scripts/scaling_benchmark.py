@@ -81,6 +81,7 @@ def fit(points):
 
 def scaling(args):
     sizes = [int(s) for s in args.sizes.split(",")]
+    os.makedirs(args.work, exist_ok=True)
     rows = []
     print("load before:", " ".join(load()), file=sys.stderr)
     for n in sizes:
