@@ -12,6 +12,8 @@ the planner's solve(), its path checked by the certified motion validator: "corr
       the Table 3.1/3.2 problems and crossing/star_rotation 32 and 64, potential connector, RUNS
       seeds, the old binary and this build's alternately per problem (one run, the same load);
       prints median times, their ratio and whether the iteration counts of every seed are equal.
+  scripts/scaling_benchmark.py plot [--work DIR]
+      the table, exponent and figure again from DIR/scaling.csv.
 
 Only the Python standard library and Debian's python3-matplotlib (for the figure).
 """
@@ -104,31 +106,56 @@ def scaling(args):
         for r in rows:
             w.writerow([r["n"], r["constraints"], "%.4f" % r["median"], "%.4f" % r["min"], "%.4f" % r["max"],
                         r["solved"], r["runs"], " ".join(map(str, r["iterations"]))])
-    fitted = [(r["n"], r["median"]) for r in rows if r["n"] >= args.fit_from]
-    slope, intercept = fit(fitted)
+    print("load after:", " ".join(load()), file=sys.stderr)
+    report(rows, args)
+
+
+def read_csv(path):
+    rows = []
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            rows.append({"n": int(r["spacecraft"]), "constraints": int(r["constraints"]),
+                         "median": float(r["median_s"]), "min": float(r["min_s"]), "max": float(r["max_s"]),
+                         "solved": int(r["solved"]), "runs": int(r["runs"]),
+                         "iterations": [int(v) for v in r["iterations"].split()]})
+    return rows
+
+
+def report(rows, args):
+    """The Markdown table, the fitted exponent (sizes from --fit-from whose every run solved) and the
+    log-log figure (sizes with an unsolved run drawn hollow: their median is a time limit)."""
+    fitted = [(r["n"], r["median"]) for r in rows if r["n"] >= args.fit_from and r["solved"] == r["runs"]]
+    slope, intercept = fit(fitted) if len(fitted) >= 2 else (float("nan"), 0.0)
     print("| spacecraft | constraints | median (s) | min-max (s) | solved | iterations per seed |")
     print("| --- | --- | --- | --- | --- | --- |")
     for r in rows:
         print("| %d | %d | %.3f | %.3f-%.3f | %d/%d | %s |" % (
             r["n"], r["constraints"], r["median"], r["min"], r["max"], r["solved"], r["runs"],
             " ".join(map(str, r["iterations"]))))
-    print("\nfitted exponent (N >= %d): %.2f" % (args.fit_from, slope))
-    print("load after:", " ".join(load()), file=sys.stderr)
+    print("\nfitted exponent (every run solved, N >= %d: %s): %.2f"
+          % (args.fit_from, ", ".join(str(n) for n, _ in fitted), slope))
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6, 4.2))
-    ax.loglog([r["n"] for r in rows], [r["median"] for r in rows], "o-", label="median of %d seeds" % args.runs)
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    solved = [r for r in rows if r["solved"] == r["runs"]]
+    unsolved = [r for r in rows if r["solved"] != r["runs"]]
+    ax.loglog([r["n"] for r in solved], [r["median"] for r in solved], "o-",
+              label="median of %d seeds, all solved" % rows[0]["runs"])
+    if unsolved:
+        ax.loglog([r["n"] for r in unsolved], [r["median"] for r in unsolved], "o", mfc="none",
+                  label="not all solved (median at the time limit)")
     for r in rows:
         ax.plot([r["n"], r["n"]], [r["min"], r["max"]], "-", color="0.6")
-    xs = [fitted[0][0], fitted[-1][0]]
-    ax.loglog(xs, [math.exp(intercept) * x ** slope for x in xs], "--",
-              label="fit N >= %d: t ~ N^%.2f" % (args.fit_from, slope))
-    ax.set_xlabel("spacecraft N (swarm_N: antipodal sphere swap, N(N-1)/2 + N constraints)")
+    if len(fitted) >= 2:
+        xs = [fitted[0][0], fitted[-1][0]]
+        ax.loglog(xs, [math.exp(intercept) * x ** slope for x in xs], "--",
+                  label="fit N = %d-%d: t ~ N^%.2f" % (xs[0], xs[1], slope))
+    ax.set_xlabel("spacecraft N (swarm_N, N(N-1)/2 + N constraints)")
     ax.set_ylabel("planning time (s)")
     ax.set_title("Potential connector at swarm scale")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend()
+    ax.legend(fontsize=8)
     fig.tight_layout()
     os.makedirs(os.path.dirname(args.figure), exist_ok=True)
     fig.savefig(args.figure, dpi=110)
@@ -153,7 +180,7 @@ def compare(args):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("what", choices=["scaling", "compare"])
+    p.add_argument("what", choices=["scaling", "compare", "plot"])
     p.add_argument("--binary", default=NEW_BINARY, help="formation-benchmark to measure (default: this build's)")
     p.add_argument("--old", help="compare: the formation-benchmark of the baseline")
     p.add_argument("--runs", type=int, default=5)
@@ -165,7 +192,10 @@ def main():
     args = p.parse_args()
     if args.what == "compare" and not args.old:
         p.error("compare needs --old")
-    (scaling if args.what == "scaling" else compare)(args)
+    if args.what == "plot":
+        report(read_csv(os.path.join(args.work, "scaling.csv")), args)
+    else:
+        (scaling if args.what == "scaling" else compare)(args)
 
 
 if __name__ == "__main__":
