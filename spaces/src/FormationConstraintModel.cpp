@@ -29,6 +29,9 @@ namespace ompl_formation
             return std::max(reach, 1e-9) * (1.0 + 1e-12) + 1e-12;
         }
 
+        /** Up to this many spacecraft the screens take every pair instead of a grid. */
+        constexpr unsigned int directPairLimit = 16;
+
         /** Per-thread scratch of the screens. */
         struct ScreenScratch
         {
@@ -94,6 +97,15 @@ namespace ompl_formation
     {
         if (pairConstraint_.empty())
             return;
+        if (space_->getNumSpacecraft() <= directPairLimit)
+        {
+            // A few spacecraft: every pair, which the grid would only slow down (a superset is
+            // always sound; the callers apply their exact tests).
+            for (unsigned int i = 0; i + 1 < pairStart_.size(); ++i)
+                for (std::size_t e = pairStart_[i]; e < pairStart_[i + 1]; ++e)
+                    f(pairConstraint_[e], i, pairPartner_[e]);
+            return;
+        }
         ScreenScratch &scratch = screenScratch();
         scratch.grid.closePairs(boxes, gridReach(reach), scratch.pairs);
         for (const auto &[i, j] : scratch.pairs)
@@ -240,7 +252,8 @@ namespace ompl_formation
             while (true)
             {
                 forClosePairs(sc.boxes, maxScreeningDistance_ + r, consider);
-                if (best <= r || maxScreeningDistance_ + r > extent)
+                if (best <= r || maxScreeningDistance_ + r > extent ||
+                    space_->getNumSpacecraft() <= directPairLimit)
                     break;
                 r = 2.0 * std::max(r, 1.0) + maxScreeningDistance_;
             }
