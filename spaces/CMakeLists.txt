@@ -18,7 +18,8 @@ formation_add_module(spaces
   src/ProblemFile.cpp
   src/RelativePointingConstraint.cpp
   src/Scenario.cpp
-  src/ScenarioLoader.cpp)
+  src/ScenarioLoader.cpp
+  src/SpatialGrid.cpp)
 formation_link_ompl(ompl_formation_spaces)
 target_link_libraries(ompl_formation_spaces
   PUBLIC ompl_formation::common Eigen3::Eigen
