@@ -12,6 +12,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(FormationDependencies)
 include(FormationWarnings)
+include(FormationSanitize)
 
 include(FormationModule)
 

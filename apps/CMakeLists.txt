@@ -1,6 +1,7 @@
 # Support code shared by the command-line programs (command line, result files, progress output).
 add_library(formation_app_support STATIC
   support/src/CommandLine.cpp
+  support/src/OutputDirectory.cpp
   support/src/PathWriter.cpp
   support/src/ProgressLog.cpp
   support/src/SmoothingStage.cpp)

@@ -8,6 +8,7 @@
 #include "ompl_formation/spaces/FormationSetup.h"
 #include "ompl_formation/spaces/ProblemFile.h"
 #include "support/CommandLine.h"
+#include "support/OutputDirectory.h"
 #include "support/PathWriter.h"
 #include "support/ProgressLog.h"
 #include "support/SmoothingStage.h"
@@ -20,8 +21,10 @@
 #include <boost/program_options.hpp>
 
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
-#include <filesystem>
+#include <cstdlib>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -49,7 +52,7 @@ namespace
     {
         po::options_description visible("Options");
         double timeLimit = 0.0, range = 0.0;
-        unsigned long seed = 0;
+        std::string seed;
         std::string planners;
         for (const auto &n : PlannerRegistry::standard().names())
             planners += (planners.empty() ? "" : "|") + n;
@@ -57,10 +60,12 @@ namespace
         auto add = visible.add_options();
         add("help,h", "print this help and exit");
         add("planner", po::value(&o.planner)->default_value(o.planner), plannerHelp.c_str());
-        add("time-limit", po::value(&timeLimit), "planning time limit, s (default: the scenario's, else 30)");
-        add("seed", po::value(&seed), "random seed (default: the scenario's, else 1)");
+        add("time-limit", po::value(&timeLimit),
+            "planning time limit, s, in (0, 1e6] (default: the scenario's, else 30)");
+        add("seed", po::value(&seed),
+            "random seed, integer in [1, 4294967295] (default: the scenario's, else 1)");
         add("range", po::value(&range),
-            "planner range, distance units (default: the scenario's, else OMPL's)");
+            "planner range, distance units, >= 0 (default: the scenario's, else OMPL's; 0: OMPL's)");
         add("param", po::value(&o.params)->composing(), "planner parameter NAME=VALUE (repeatable)");
         add("connector", po::value<std::string>(),
             "ConnectorRRT's connector: direct|potential|random (implies --planner connectorrrt)");
@@ -97,15 +102,47 @@ namespace
         o.plannerGiven = !vm["planner"].defaulted();
         if (!o.connectorParams.empty() && !o.plannerGiven)
             o.planner = "connectorrrt";
+        const auto shown = [](double v)
+        {
+            std::ostringstream text;
+            text << v;
+            return text.str();
+        };
+        const auto bad = [](const std::string &message)
+        {
+            std::cerr << "formation-plan: " << message << " (see --help)\n";
+            return 2;
+        };
         if (vm.count("time-limit"))
+        {
+            if (!(timeLimit > 0.0 && timeLimit <= Scenario::PlannerSettings::maxTimeLimit))
+                return bad("--time-limit expects a time in (0, 1e6] s, got " + shown(timeLimit));
             o.timeLimit = timeLimit;
+        }
         if (vm.count("range"))
+        {
+            if (!(range >= 0.0 && std::isfinite(range)))
+                return bad("--range expects a finite distance >= 0, got " + shown(range));
             o.range = range;
+        }
         if (vm.count("seed"))
-            o.seed = seed;
+        {
+            // Digits only: Boost would wrap "-1" to 2^64 - 1.
+            errno = 0;
+            char *end = nullptr;
+            const unsigned long long value = std::strtoull(seed.c_str(), &end, 10);
+            if (seed.empty() || seed.find_first_not_of("0123456789") != std::string::npos || errno != 0 ||
+                value < 1 || value > Scenario::PlannerSettings::maxSeed)
+                return bad("--seed expects an integer in [1, 4294967295], got '" + seed + "'");
+            o.seed = static_cast<unsigned long>(value);
+        }
         o.quiet = vm.count("quiet") != 0;
         return -1;
     }
+
+    /** Every file a run may leave in --out: an earlier run's that this one does not write are removed. */
+    const std::vector<std::string> resultFiles{"path.csv",        "path.json",    "trajectory.csv",
+                                               "trajectory.json", "summary.json", "view.html"};
 
     std::map<std::string, std::string> plannerParams(const Options &o)
     {
@@ -118,7 +155,7 @@ namespace
             params[p.substr(0, eq)] = p.substr(eq + 1);
         }
         if (o.range)
-            params["range"] = std::to_string(*o.range);
+            params["range"] = JsonWriter::number(*o.range);  // exact: to_string keeps 6 decimals
         params.insert(o.connectorParams.begin(), o.connectorParams.end());
         return params;
     }
@@ -164,12 +201,8 @@ int main(int argc, char **argv)
         std::cerr << "formation-plan: " << e.what() << "\n";
         return 2;
     }
+    // Both sources are checked where they are read: the command line in parse(), the file by its loader.
     const double timeLimit = o.timeLimit.value_or(settings.timeLimit.value_or(30.0));
-    if (!(timeLimit > 0.0))
-    {
-        std::cerr << "formation-plan: --time-limit must be positive\n";
-        return 2;
-    }
 
     const auto samples = CountingStateSampler::install(setup.getStateSpace());
     {
@@ -195,15 +228,18 @@ int main(int argc, char **argv)
         std::cerr << "formation-plan: " << e.what() << "\n";
         return 2;
     }
+    // Locked and proved writable before planning; the run's files are staged and appear together.
+    std::optional<apps::OutputDirectory> out;
     try
     {
-        std::filesystem::create_directories(o.out);
+        out.emplace(o.out, "formation-plan", resultFiles, "summary.json");
     }
     catch (const std::exception &e)
     {
-        std::cerr << "formation-plan: cannot create output directory '" << o.out << "': " << e.what() << "\n";
+        std::cerr << "formation-plan: " << e.what() << "\n";
         return 2;
     }
+    const std::string &staging = out->staging();
 
     log("planning with " + setup.getPlanner()->getName() + ", time limit " + JsonWriter::number(timeLimit) +
         " s");
@@ -233,7 +269,7 @@ int main(int argc, char **argv)
         {
             // A smoother never hands back a trajectory that fails its check; if none passes, the
             // maneuver is not solved and no trajectory is written.
-            trajectoryWritten = smoothing->run(*formation, *path, o.out, log);
+            trajectoryWritten = smoothing->run(*formation, *path, staging, log);
             solved = trajectoryWritten;
         }
         catch (const std::exception &e)
@@ -243,11 +279,12 @@ int main(int argc, char **argv)
         }
     }
 
+    std::vector<std::string> files;  // this run's, as summary.json lists them
     try
     {
         if (pathVerified)
-            apps::PathWriter::write(setup, *path, o.out);
-        AtomicFile file(o.out + "/summary.json");
+            apps::PathWriter::write(setup, *path, staging);
+        AtomicFile file(staging + "/summary.json");
         JsonWriter json(file.stream());
         json.beginObject()
             .field("scenario", setup.getProblemName())
@@ -283,8 +320,12 @@ int main(int argc, char **argv)
             smoothing->summarize(json);
         else
             json.field("smoother", "none").null("dynamics");
+        files = out->stagedFiles();
+        files.push_back("summary.json");  // last, as it is committed
+        json.field("files", files);
         json.endObject();
         file.commit();
+        out->commit();
     }
     catch (const std::exception &e)
     {
@@ -292,11 +333,10 @@ int main(int argc, char **argv)
         return 2;
     }
     {
-        std::string files = pathVerified ? "path.csv,path.json," : "";
-        if (trajectoryWritten)
-            files += "trajectory.csv,trajectory.json,";
-        std::string line =
-            (solved ? "wrote " : "not solved; wrote ") + o.out + "/{" + files + "summary.json}";
+        std::string line = (solved ? "wrote " : "not solved; wrote ") + o.out + "/{";
+        for (std::size_t i = 0; i < files.size(); ++i)
+            line += (i > 0 ? "," : "") + files[i];
+        line += "}";
         if (pathVerified && smoothing && !trajectoryWritten)
             line += "; no trajectory file was written (no trajectory passed the verification)";
         log(line);

@@ -3,9 +3,11 @@
 # yaml-cpp and Ipopt privately.
 formation_add_module(common
   src/AtomicFile.cpp
+  src/InputFile.cpp
   src/IpoptSession.cpp
   src/JsonWriter.cpp
   src/ScenarioError.cpp
+  src/Utf8.cpp
   src/YamlReader.cpp)
 target_link_libraries(ompl_formation_common
   PUBLIC Eigen3::Eigen

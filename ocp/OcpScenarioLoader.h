@@ -1,8 +1,8 @@
 #ifndef OMPL_FORMATION_OCP_OCP_SCENARIO_LOADER_
 #define OMPL_FORMATION_OCP_OCP_SCENARIO_LOADER_
 
-#include "ompl_formation/ocp/OcpScenario.h"
 #include "ompl_formation/common/ScenarioError.h"
+#include "ompl_formation/ocp/OcpScenario.h"
 
 #include <string>
 
@@ -20,6 +20,10 @@ namespace ompl_formation
             /** \brief Loads \a path; throws ScenarioError naming the file, line and field on any
                 missing, unknown or out-of-range entry. */
             static OcpScenario load(const std::string &path);
+
+            /** \brief Reads problem text \a text as if it were the file \a origin (whose stem must be the
+                problem's name); throws ScenarioError as load() does. */
+            static OcpScenario parse(const std::string &text, const std::string &origin);
         };
     }  // namespace ocp
 }  // namespace ompl_formation

@@ -185,6 +185,11 @@ namespace ompl_formation
             /** \brief The settings. */
             const Options &options() const { return options_; }
 
+            /** \brief Whether Ipopt takes option \a name with \a value as Options::ipoptOptions passes
+                it (an integer, a number or a string, whichever reads): problem files are checked with it
+                when read, so that a bad option is named with its file and line before any solve. */
+            static bool acceptsIpoptOption(const std::string &name, const std::string &value);
+
           private:
             // One start: solve and refinement rounds from \a problem's guesses; progress lines get \a prefix.
             Result solveFrom(const MultiPhaseProblem &problem, const std::string &prefix) const;

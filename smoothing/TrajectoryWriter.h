@@ -6,14 +6,18 @@
 #include "ompl_formation/spaces/FormationConstraint.h"
 #include "ompl_formation/spaces/FormationSetup.h"
 
+#include <limits>
 #include <string>
 #include <vector>
 
 namespace ompl_formation
 {
     /** \brief Writes a Trajectory as trajectory.csv and trajectory.json (formats: docs/smoothing.md),
-        each atomically: written to "<file>.partial" and renamed into place, so a reader never sees a
-        partial file under the final name (a failed write leaves no file, or the previous one).
+        each atomically (AtomicFile: a unique "<file>.partial-XXXXXX" renamed into place), so a reader
+        never sees a partial file under the final name (a failed write leaves no file, or the previous
+        one). Collision pairs' margins go into trajectory.json only for the pairs that come within the
+        near margin (setNearMargin()), so that the file grows with spacecraft x steps plus the close
+        pairs, not with all N(N-1)/2 pairs.
         Numbers are written in their shortest exact form; non-finite ones as null (JSON) or nan (CSV). */
     class TrajectoryWriter
     {
@@ -23,7 +27,8 @@ namespace ompl_formation
 
         /** \brief Writer with the scenario name, spacecraft names and constraints of \a setup; its pointing
             definitions (type, spacecraft, body vector, inertial vector or target, angle) go into
-            trajectory.json for the figures. */
+            trajectory.json for the figures. The near margin is the scenario's collision radius R: a pair
+            is written when its centres come within 2R. */
         explicit TrajectoryWriter(const FormationSetup &setup);
 
         /** \brief Constraints whose true margins at every point go into trajectory.json; default none
@@ -32,6 +37,12 @@ namespace ompl_formation
         {
             constraints_ = std::move(constraints);
         }
+
+        /** \brief Collision pairs whose true margin ||r_i - r_j|| - R stays above \a margin (length units)
+            at every point are left out of trajectory.json's "constraints" (counted in
+            "collision_pairs"); default +infinity (all pairs) for the writer from names, R for the writer
+            from a setup. Pointing constraints are always written. \throws std::invalid_argument on NaN */
+        void setNearMargin(double margin);
 
         /** \brief Writes \a directory/trajectory.csv and \a directory/trajectory.json (the directory must
             exist); with \a result, trajectory.json gets a "smoothing" object (result fields; \a smoother
@@ -54,6 +65,7 @@ namespace ompl_formation
         std::vector<std::string> names_;
         std::vector<Scenario::Pointing> pointing_;
         std::vector<FormationConstraintPtr> constraints_;
+        double nearMargin_{std::numeric_limits<double>::infinity()};
     };
 }  // namespace ompl_formation
 

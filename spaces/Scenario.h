@@ -72,6 +72,12 @@ namespace ompl_formation
         /** \brief Optional planner defaults of the file. */
         struct PlannerSettings
         {
+            /** \brief Largest planning time limit accepted, s (1e6, some 11.6 days): beyond about 9e9 s the
+                deadline overflows the steady clock and planning would stop at once. */
+            static constexpr double maxTimeLimit = 1e6;
+            /** \brief Largest seed accepted (2^32 - 1): OMPL's std::mt19937 keeps the low 32 bits, so a
+                larger one would run as another; 0 is refused too (OMPL replaces it). */
+            static constexpr unsigned long maxSeed = 4294967295ul;
             /** \brief Planning time limit, s. */
             std::optional<double> timeLimit;
             /** \brief Planner range (maximum motion length, distance units). */
@@ -98,6 +104,9 @@ namespace ompl_formation
         /** \brief Optional smoother settings of the file. */
         struct SmootherSettings
         {
+            /** \brief Most time steps a trajectory may have (100,000), checked when the file is read: the
+                smoother's memory grows with spacecraft x steps. */
+            static constexpr unsigned int maxSteps = 100000;
             /** \brief Total maneuver time T, s. */
             std::optional<double> totalTime;
             /** \brief Time step Delta T, s. */

@@ -1,5 +1,7 @@
 #include "ompl_formation/common/JsonWriter.h"
 
+#include "Utf8.h"
+
 #include <cassert>
 #include <cmath>
 #include <cstdio>
@@ -28,32 +30,37 @@ namespace ompl_formation
     std::string JsonWriter::quoted(const std::string &s)
     {
         std::string q = "\"";
-        for (const char c : s)
+        for (std::size_t pos = 0; pos < s.size();)
         {
-            switch (c)
+            const std::size_t length = Utf8::sequenceLength(s, pos);
+            if (length == 0)
             {
-                case '"':
-                    q += "\\\"";
-                    break;
-                case '\\':
-                    q += "\\\\";
-                    break;
-                case '\n':
-                    q += "\\n";
-                    break;
-                case '\t':
-                    q += "\\t";
-                    break;
-                default:
-                    if (static_cast<unsigned char>(c) < 0x20)
-                    {
-                        char buffer[8];
-                        std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-                        q += buffer;
-                    }
-                    else
-                        q += c;
+                // Not UTF-8 (a file name, a name from a file read elsewhere): the replacement
+                // character keeps the document valid JSON (RFC 8259, section 8.1).
+                q += "\\ufffd";
+                ++pos;
+                continue;
             }
+            const char c = s[pos];
+            if (length > 1)
+                q.append(s, pos, length);
+            else if (c == '"')
+                q += "\\\"";
+            else if (c == '\\')
+                q += "\\\\";
+            else if (c == '\n')
+                q += "\\n";
+            else if (c == '\t')
+                q += "\\t";
+            else if (static_cast<unsigned char>(c) < 0x20)
+            {
+                char buffer[8];
+                std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(c));
+                q += buffer;
+            }
+            else
+                q += c;
+            pos += length;
         }
         return q + "\"";
     }

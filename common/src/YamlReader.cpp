@@ -1,10 +1,80 @@
 #include "YamlReader.h"
 
+#include "Utf8.h"
+#include "ompl_formation/common/InputFile.h"
+
 #include <cmath>
+#include <map>
 #include <sstream>
+#include <utility>
 
 namespace ompl_formation
 {
+    namespace
+    {
+        /** Fails on a non-scalar or repeated key anywhere below \a root; visits at most \a budget nodes
+            (an alias is visited again each time it is used, so the budget bounds alias expansion). */
+        void checkKeys(const YAML::Node &root, const std::string &origin, std::size_t budget)
+        {
+            std::vector<YAML::Node> pending{root};
+            std::size_t visited = 0;
+            while (!pending.empty())
+            {
+                const YAML::Node node = pending.back();
+                pending.pop_back();
+                if (++visited > budget)
+                    throw ScenarioError(origin, node.Mark().line + 1, "",
+                                        "YAML aliases expand to more nodes than the file has characters");
+                if (node.IsSequence())
+                    for (const auto &element : node)
+                        pending.push_back(element);
+                if (!node.IsMap())
+                    continue;
+                std::map<std::string, int> lines;
+                for (const auto &entry : node)
+                {
+                    const int line = entry.first.Mark().line + 1;
+                    if (!entry.first.IsScalar())
+                        throw ScenarioError(origin, line, "",
+                                            "expected a plain text key, got a list or a map");
+                    const std::string key = entry.first.Scalar();
+                    const auto [it, inserted] = lines.emplace(key, line);
+                    if (!inserted)
+                        throw ScenarioError(
+                            origin, line, key,
+                            "duplicate key (first given on line " + std::to_string(it->second) + ")");
+                    pending.push_back(entry.second);
+                }
+            }
+        }
+    }  // namespace
+
+    YAML::Node YamlReader::parse(const std::string &text, const std::string &origin)
+    {
+        std::vector<YAML::Node> documents;
+        try
+        {
+            documents = YAML::LoadAll(text);
+        }
+        catch (const YAML::ParserException &e)
+        {
+            throw ScenarioError(origin, e.mark.line + 1, "", "malformed YAML: " + e.msg);
+        }
+        if (documents.empty())
+            return YAML::Node();
+        if (documents.size() > 1)
+            throw ScenarioError(origin, documents[1].Mark().line + 1, "",
+                                "expected one YAML document, got " + std::to_string(documents.size()) +
+                                    " (a second one starts here)");
+        checkKeys(documents.front(), origin, text.size() + 16);
+        return documents.front();
+    }
+
+    YAML::Node YamlReader::load(const std::string &path)
+    {
+        return parse(InputFile::read(path), path);
+    }
+
     YamlReader::YamlReader(YAML::Node node, std::string file, std::string path)
         : node_(std::move(node)), file_(std::move(file)), path_(std::move(path))
     {
@@ -40,7 +110,10 @@ namespace ompl_formation
     {
         for (const auto &entry : node_)
         {
-            const std::string key = entry.first.as<std::string>();
+            if (!entry.first.IsScalar())  // parse() refuses these; a node built otherwise may hold them
+                throw ScenarioError(file_, entry.first.Mark().line + 1, path_,
+                                    "expected a plain text key, got a list or a map");
+            const std::string key = entry.first.Scalar();
             if (allowed.count(key) == 0)
             {
                 std::string names;
@@ -76,7 +149,22 @@ namespace ompl_formation
         const YAML::Node n = get(key);
         if (!n.IsScalar())
             fail(key, "expected a string");
-        return n.as<std::string>();
+        const std::string value = n.Scalar();
+        if (!Utf8::valid(value))
+            fail(key, "expected UTF-8 text");
+        for (const char c : value)
+            if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t')
+                fail(key, "expected text without control characters");
+        return value;
+    }
+
+    std::string YamlReader::name(const std::string &key) const
+    {
+        const std::string value = text(key);
+        if (value.empty() || value.find_first_of(",\"\n\t") != std::string::npos)
+            fail(key, "expected a non-empty name without commas, double quotes, tabs or newlines, got '" +
+                          value + "'");
+        return value;
     }
 
     double YamlReader::number(const std::string &key, double lo, double hi, const std::string &expected) const
@@ -118,8 +206,9 @@ namespace ompl_formation
     Eigen::Vector3d YamlReader::direction(const std::string &key) const
     {
         const Eigen::Vector3d v = vector(key, 3);
-        if (!(v.norm() > 1e-12))
+        // stableNorm: the plain norm of [1e308, 1e308, 0] overflows.
+        if (!(v.stableNorm() > 1e-12))
             fail(key, "expected a non-zero vector");
-        return v.normalized();
+        return v.stableNormalized();
     }
 }  // namespace ompl_formation

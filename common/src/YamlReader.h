@@ -18,6 +18,32 @@ namespace ompl_formation
     class YamlReader
     {
       public:
+        /** \brief The one YAML document of \a text (from \a origin, for messages): a null node if the
+            text holds none. \throws ScenarioError, with the line, on malformed YAML, a second document,
+            a key that is not a scalar, a key given twice in one map, or aliases that expand to more
+            nodes than the text holds characters (a "billion laughs"). */
+        static YAML::Node parse(const std::string &text, const std::string &origin);
+
+        /** \brief parse() of the file \a path, read by InputFile::read() (regular files of at most
+            InputFile::maxBytes). \throws ScenarioError */
+        static YAML::Node load(const std::string &path);
+
+        /** \brief Runs \a read (reading a document of \a origin), turning yaml-cpp's own exceptions, which
+            an unexpected node type can raise, into a ScenarioError with the line. */
+        template <class Read>
+        static auto guarded(const std::string &origin, Read read)
+        {
+            try
+            {
+                return read();
+            }
+            catch (const YAML::Exception &e)
+            {
+                throw ScenarioError(origin, e.mark.line + 1, "",
+                                    std::string("unexpected YAML content: ") + e.msg);
+            }
+        }
+
         /** \brief Reader of map \a node, known as \a path (dotted) in file \a file. */
         YamlReader(YAML::Node node, std::string file, std::string path);
 
@@ -33,8 +59,12 @@ namespace ompl_formation
         YamlReader child(const std::string &key) const;
         /** \brief Elements of the list at \a key (required, non-empty if \a nonEmpty). */
         std::vector<YamlReader> list(const std::string &key, bool nonEmpty) const;
-        /** \brief A string at \a key (required). */
+        /** \brief A string at \a key (required): UTF-8 without control characters other than newline and
+            tab. */
         std::string text(const std::string &key) const;
+        /** \brief A name at \a key (required): text() that is non-empty and holds no newline, tab, comma
+            or double quote, so that it goes into CSV and JSON files as it is. */
+        std::string name(const std::string &key) const;
         /** \brief A number at \a key (required), checked to be in [lo, hi]. */
         double number(const std::string &key, double lo, double hi, const std::string &expected) const;
         /** \brief A non-negative integer at \a key (required). */

@@ -2,9 +2,11 @@
 
 #include "ompl_formation/ocp/DoubleIntegrator.h"
 #include "ompl_formation/ocp/LinearFunction.h"
+#include "ompl_formation/ocp/OcpSolver.h"
 #include "ompl_formation/ocp/SquaredDistanceFunction.h"
 
 #include "YamlReader.h"
+#include "ompl_formation/common/InputFile.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -13,6 +15,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <limits>
+#include <set>
 
 namespace ompl_formation
 {
@@ -137,223 +140,239 @@ namespace ompl_formation
                                             0.0, inf, "area side " + std::to_string(i + 1));
                 }
             }
+
+            OcpScenario read(const YAML::Node &root, const std::string &path)
+            {
+                const YamlReader r(root, path, "");
+                r.allowOnly({"name", "description", "seed_reference", "seed_results", "vehicle", "start",
+                             "goal", "obstacles", "phases", "links", "solver"});
+
+                OcpScenario s;
+                s.file = path;
+                s.name = r.text("name");
+                const std::string stem = std::filesystem::path(path).stem().string();
+                if (s.name != stem)
+                    r.fail("name", "expected the file's stem '" + stem + "', got '" + s.name + "'");
+                s.description = r.text("description");
+                s.seedReference = r.text("seed_reference");
+                s.problem = MultiPhaseProblem(s.name);
+
+                if (r.has("seed_results"))
+                    for (const YamlReader &e : r.list("seed_results", false))
+                    {
+                        e.allowOnly({"software", "cost", "time_s", "calls"});
+                        s.seedResults.push_back({e.text("software"), e.number("cost", 0.0, inf, ">= 0"),
+                                                 e.number("time_s", 0.0, inf, ">= 0"),
+                                                 integer(e, "calls", 0, 0)});
+                    }
+
+                // Vehicle: planar double integrator with speed and input bounds (Eqs. A.2-A.5).
+                const YamlReader vehicle = r.child("vehicle");
+                vehicle.allowOnly({"speed_min", "speed_max", "input_max"});
+                const double speedMin = number(vehicle, "speed_min", 0.0, 0.0, inf, ">= 0");
+                const double speedMax =
+                    number(vehicle, "speed_max", inf, std::max(speedMin, tiny), inf, "> 0 and >= speed_min");
+                const double inputMax = number(vehicle, "input_max", inf, tiny, inf, "> 0");
+                s.speedMax = speedMax;
+                const auto dynamics = std::make_shared<DoubleIntegrator>(2);
+
+                const auto endpoint = [&](const char *key, Eigen::VectorXd &lo, Eigen::VectorXd &hi)
+                {
+                    const YamlReader n = r.child(key);
+                    n.allowOnly({"position", "velocity"});
+                    lo = Eigen::VectorXd::Constant(4, -inf);
+                    hi = Eigen::VectorXd::Constant(4, inf);
+                    lo.head(2) = hi.head(2) = point(n, "position");
+                    if (n.has("velocity"))
+                        lo.tail(2) = hi.tail(2) = point(n, "velocity");
+                };
+                Eigen::VectorXd startLo, startHi, goalLo, goalHi;
+                endpoint("start", startLo, startHi);
+                endpoint("goal", goalLo, goalHi);
+                s.problem.setStart(startLo, startHi);
+                s.problem.setEnd(goalLo, goalHi);
+
+                std::vector<std::pair<Eigen::Vector2d, double>> obstacles;
+                if (r.has("obstacles"))
+                    for (const YamlReader &o : r.list("obstacles", false))
+                    {
+                        o.allowOnly({"center", "radius"});
+                        obstacles.emplace_back(point(o, "center"), o.number("radius", tiny, inf, "> 0"));
+                        s.circles.push_back(
+                            {obstacles.back().first, obstacles.back().second, "obstacle", -1});
+                    }
+
+                const std::vector<YamlReader> phases = r.list("phases", true);
+                std::set<std::string> constraintNames;  // of every phase, for solver.initial_margin
+                for (std::size_t k = 0; k < phases.size(); ++k)
+                {
+                    const YamlReader &pn = phases[k];
+                    pn.allowOnly(
+                        {"name", "nodes", "weight", "duration", "inside_circle", "inside_polygon", "guess"});
+                    Phase phase(text(pn, "name", "phase " + std::to_string(k + 1)), dynamics,
+                                integer(pn, "nodes", 20, 2));
+                    if (speedMin > 0.0 || speedMax < inf)  // squared norms: smooth (Eq. 4.41)
+                        phase.addPathConstraint(std::make_shared<SquaredDistanceFunction>(velocityIndices),
+                                                speedMin * speedMin, speedMax * speedMax, "speed");
+                    if (inputMax < inf)  // Eq. 4.42
+                        phase.addPathConstraint(std::make_shared<SquaredDistanceFunction>(inputIndices), -inf,
+                                                inputMax * inputMax, "input");
+                    for (std::size_t i = 0; i < obstacles.size(); ++i)  // Eq. A.10
+                        phase.addPathConstraint(squaredDistance(positionIndices, obstacles[i].first),
+                                                obstacles[i].second * obstacles[i].second, inf,
+                                                "obstacle " + std::to_string(i + 1));
+                    const double weight = number(pn, "weight", 1.0, tiny, inf, "> 0");
+                    phase.setRunningCost(LinearFunction::constant(6, weight));  // Eq. 4.57, W^k constant
+
+                    if (pn.has("duration"))
+                    {
+                        const YamlReader d = pn.child("duration");
+                        d.allowOnly({"min", "max"});
+                        const double lo = number(d, "min", 0.0, 0.0, inf, ">= 0");
+                        phase.setDurationBounds(lo, number(d, "max", inf, lo, inf, ">= min"));
+                    }
+                    if (pn.has("inside_circle"))  // sensing area, Eq. 4.52
+                    {
+                        const YamlReader c = pn.child("inside_circle");
+                        c.allowOnly({"center", "radius"});
+                        const Eigen::Vector2d centre = point(c, "center");
+                        const double radius = c.number("radius", tiny, inf, "> 0");
+                        phase.addPathConstraint(squaredDistance(positionIndices, centre), -inf,
+                                                radius * radius, "sensing area");
+                        s.circles.push_back({centre, radius, "sensor", static_cast<int>(k)});
+                    }
+                    if (pn.has("inside_polygon"))
+                    {
+                        OcpScenario::Polygon polygon{{}, static_cast<int>(k), weight};
+                        addPolygon(pn, "inside_polygon", phase, polygon.vertices);
+                        s.polygons.push_back(std::move(polygon));
+                    }
+
+                    const YamlReader g = pn.child("guess");
+                    g.allowOnly({"path", "duration"});
+                    const std::vector<Eigen::Vector2d> route = points(g, "path", 2);
+                    Eigen::MatrixXd waypoints(static_cast<Eigen::Index>(route.size()), 2);
+                    double length = 0.0;
+                    for (std::size_t i = 0; i < route.size(); ++i)
+                    {
+                        waypoints.row(static_cast<Eigen::Index>(i)) = route[i].transpose();
+                        if (i > 0)
+                            length += (route[i] - route[i - 1]).norm();
+                    }
+                    // Default: flown at the mid speed of the bounds (1 L/s when unbounded).
+                    const double cruise = speedMax < inf ? 0.5 * (speedMin + speedMax) : 1.0;
+                    const double fallback = std::max(length / cruise, phase.durationLower());
+                    const double duration =
+                        number(g, "duration", fallback > 0.0 ? fallback : 1.0, tiny, inf, "> 0");
+                    phase.setGuess(PhaseGuess::fromPath(waypoints, duration));
+                    for (const auto &constraint : phase.pathConstraints())
+                        constraintNames.insert(constraint.name);
+                    s.problem.addPhase(std::move(phase));
+                }
+
+                if (r.has("links"))
+                {
+                    const std::vector<YamlReader> links = r.list("links", false);
+                    if (links.size() + 1 != phases.size())
+                        r.fail("links", "expected a list of " + std::to_string(phases.size() - 1) +
+                                            " entries, one per phase boundary");
+                    for (std::size_t k = 0; k < links.size(); ++k)
+                    {
+                        links[k].allowOnly({"position", "velocity", "input"});
+                        std::vector<bool> state = linkFlags(links[k], "position");
+                        const std::vector<bool> velocity = linkFlags(links[k], "velocity");
+                        state.insert(state.end(), velocity.begin(), velocity.end());
+                        s.problem.setLink(k, PhaseLink{state, linkFlags(links[k], "input")});
+                    }
+                }
+
+                if (r.has("solver"))
+                {
+                    const YamlReader so = r.child("solver");
+                    so.allowOnly({"tolerance", "max_iterations", "check_subsamples", "check_tolerance",
+                                  "max_refinements", "bisection_rounds", "back_off_factor",
+                                  "back_off_tolerances", "mu_strategy", "ipopt", "initial_margin", "hessian",
+                                  "multi_start"});
+                    OcpSolver::Options &o = s.solver;
+                    if (so.has("multi_start"))
+                    {
+                        const YamlReader m = so.child("multi_start");
+                        m.allowOnly({"starts", "seed", "position_sigma", "duration_sigma"});
+                        OcpSolver::MultiStart &ms = o.multiStart;
+                        ms.starts = integer(m, "starts", ms.starts, 1);
+                        ms.seed = static_cast<std::uint64_t>(
+                            integer(m, "seed", static_cast<long long>(ms.seed), 0,
+                                    std::numeric_limits<long long>::max(), "an integer >= 0"));
+                        ms.positionSigma = number(m, "position_sigma", ms.positionSigma, 0.0, inf, ">= 0");
+                        ms.durationSigma = number(m, "duration_sigma", ms.durationSigma, 0.0, inf, ">= 0");
+                    }
+                    o.tolerance = number(so, "tolerance", o.tolerance, tiny, 1.0, "in (0, 1]");
+                    o.maxIterations = integer(so, "max_iterations", o.maxIterations, 1);
+                    o.checkSubsamples = integer(so, "check_subsamples", o.checkSubsamples, 1);
+                    o.checkTolerance = number(so, "check_tolerance", o.checkTolerance, 0.0, inf, ">= 0");
+                    o.maxRefinements = integer(so, "max_refinements", o.maxRefinements, 0);
+                    o.bisectionRounds = integer(so, "bisection_rounds", o.bisectionRounds, 0);
+                    o.backOffFactor = number(so, "back_off_factor", o.backOffFactor, 0.0, inf, ">= 0");
+                    o.backOffTolerances =
+                        number(so, "back_off_tolerances", o.backOffTolerances, 0.0, inf, ">= 0");
+                    o.muStrategy = text(so, "mu_strategy", o.muStrategy);
+                    if (so.has("initial_margin"))
+                    {
+                        const YamlReader m = so.child("initial_margin");
+                        for (const auto &entry : m.node())
+                        {
+                            const std::string name = entry.first.Scalar();
+                            if (constraintNames.count(name) == 0)
+                            {
+                                std::string known;
+                                for (const std::string &c : constraintNames)
+                                    known += (known.empty() ? "" : ", ") + c;
+                                m.fail(name, "no path constraint of that name; this problem has: " + known);
+                            }
+                            o.initialMargins.emplace_back(name, m.number(name, 0.0, inf, ">= 0"));
+                        }
+                    }
+                    if (so.has("ipopt"))
+                    {
+                        const YamlReader ipopt = so.child("ipopt");
+                        for (const auto &entry : ipopt.node())
+                        {
+                            const std::string name = entry.first.Scalar(), value = ipopt.text(name);
+                            if (!OcpSolver::acceptsIpoptOption(name, value))
+                                ipopt.fail(name, "Ipopt has no option '" + name + "' taking the value '" +
+                                                     value + "' (see Ipopt's options reference)");
+                            o.ipoptOptions.emplace_back(name, value);
+                        }
+                    }
+                    if (o.muStrategy != "monotone" && o.muStrategy != "adaptive")
+                        so.fail("mu_strategy",
+                                "expected 'monotone' or 'adaptive', got '" + o.muStrategy + "'");
+                    const std::string hessian = text(so, "hessian", "exact");
+                    if (hessian != "exact" && hessian != "limited-memory")
+                        so.fail("hessian", "expected 'exact' or 'limited-memory', got '" + hessian + "'");
+                    o.limitedMemoryHessian = hessian == "limited-memory";
+                }
+                try
+                {
+                    s.problem.validate();
+                }
+                catch (const std::invalid_argument &e)
+                {
+                    throw ScenarioError(path, r.line(), "", e.what());
+                }
+                return s;
+            }
         }  // namespace
 
         OcpScenario OcpScenarioLoader::load(const std::string &path)
         {
-            YAML::Node root;
-            try
-            {
-                root = YAML::LoadFile(path);
-            }
-            catch (const YAML::BadFile &)
-            {
-                throw ScenarioError(path, 0, "", "cannot open the file");
-            }
-            catch (const YAML::ParserException &e)
-            {
-                throw ScenarioError(path, e.mark.line + 1, "", "invalid YAML: " + e.msg);
-            }
-            const YamlReader r(root, path, "");
-            r.allowOnly({"name", "description", "seed_reference", "seed_results", "vehicle", "start", "goal",
-                         "obstacles", "phases", "links", "solver"});
+            return parse(InputFile::read(path), path);
+        }
 
-            OcpScenario s;
-            s.file = path;
-            s.name = r.text("name");
-            const std::string stem = std::filesystem::path(path).stem().string();
-            if (s.name != stem)
-                r.fail("name", "expected the file's stem '" + stem + "', got '" + s.name + "'");
-            s.description = r.text("description");
-            s.seedReference = r.text("seed_reference");
-            s.problem = MultiPhaseProblem(s.name);
-
-            if (r.has("seed_results"))
-                for (const YamlReader &e : r.list("seed_results", false))
-                {
-                    e.allowOnly({"software", "cost", "time_s", "calls"});
-                    s.seedResults.push_back({e.text("software"), e.number("cost", 0.0, inf, ">= 0"),
-                                             e.number("time_s", 0.0, inf, ">= 0"),
-                                             integer(e, "calls", 0, 0)});
-                }
-
-            // Vehicle: planar double integrator with speed and input bounds (Eqs. A.2-A.5).
-            const YamlReader vehicle = r.child("vehicle");
-            vehicle.allowOnly({"speed_min", "speed_max", "input_max"});
-            const double speedMin = number(vehicle, "speed_min", 0.0, 0.0, inf, ">= 0");
-            const double speedMax =
-                number(vehicle, "speed_max", inf, std::max(speedMin, tiny), inf, "> 0 and >= speed_min");
-            const double inputMax = number(vehicle, "input_max", inf, tiny, inf, "> 0");
-            s.speedMax = speedMax;
-            const auto dynamics = std::make_shared<DoubleIntegrator>(2);
-
-            const auto endpoint = [&](const char *key, Eigen::VectorXd &lo, Eigen::VectorXd &hi)
-            {
-                const YamlReader n = r.child(key);
-                n.allowOnly({"position", "velocity"});
-                lo = Eigen::VectorXd::Constant(4, -inf);
-                hi = Eigen::VectorXd::Constant(4, inf);
-                lo.head(2) = hi.head(2) = point(n, "position");
-                if (n.has("velocity"))
-                    lo.tail(2) = hi.tail(2) = point(n, "velocity");
-            };
-            Eigen::VectorXd startLo, startHi, goalLo, goalHi;
-            endpoint("start", startLo, startHi);
-            endpoint("goal", goalLo, goalHi);
-            s.problem.setStart(startLo, startHi);
-            s.problem.setEnd(goalLo, goalHi);
-
-            std::vector<std::pair<Eigen::Vector2d, double>> obstacles;
-            if (r.has("obstacles"))
-                for (const YamlReader &o : r.list("obstacles", false))
-                {
-                    o.allowOnly({"center", "radius"});
-                    obstacles.emplace_back(point(o, "center"), o.number("radius", tiny, inf, "> 0"));
-                    s.circles.push_back({obstacles.back().first, obstacles.back().second, "obstacle", -1});
-                }
-
-            const std::vector<YamlReader> phases = r.list("phases", true);
-            for (std::size_t k = 0; k < phases.size(); ++k)
-            {
-                const YamlReader &pn = phases[k];
-                pn.allowOnly(
-                    {"name", "nodes", "weight", "duration", "inside_circle", "inside_polygon", "guess"});
-                Phase phase(text(pn, "name", "phase " + std::to_string(k + 1)), dynamics,
-                            integer(pn, "nodes", 20, 2));
-                if (speedMin > 0.0 || speedMax < inf)  // squared norms: smooth (Eq. 4.41)
-                    phase.addPathConstraint(std::make_shared<SquaredDistanceFunction>(velocityIndices),
-                                            speedMin * speedMin, speedMax * speedMax, "speed");
-                if (inputMax < inf)  // Eq. 4.42
-                    phase.addPathConstraint(std::make_shared<SquaredDistanceFunction>(inputIndices), -inf,
-                                            inputMax * inputMax, "input");
-                for (std::size_t i = 0; i < obstacles.size(); ++i)  // Eq. A.10
-                    phase.addPathConstraint(squaredDistance(positionIndices, obstacles[i].first),
-                                            obstacles[i].second * obstacles[i].second, inf,
-                                            "obstacle " + std::to_string(i + 1));
-                const double weight = number(pn, "weight", 1.0, tiny, inf, "> 0");
-                phase.setRunningCost(LinearFunction::constant(6, weight));  // Eq. 4.57, W^k constant
-
-                if (pn.has("duration"))
-                {
-                    const YamlReader d = pn.child("duration");
-                    d.allowOnly({"min", "max"});
-                    const double lo = number(d, "min", 0.0, 0.0, inf, ">= 0");
-                    phase.setDurationBounds(lo, number(d, "max", inf, lo, inf, ">= min"));
-                }
-                if (pn.has("inside_circle"))  // sensing area, Eq. 4.52
-                {
-                    const YamlReader c = pn.child("inside_circle");
-                    c.allowOnly({"center", "radius"});
-                    const Eigen::Vector2d centre = point(c, "center");
-                    const double radius = c.number("radius", tiny, inf, "> 0");
-                    phase.addPathConstraint(squaredDistance(positionIndices, centre), -inf, radius * radius,
-                                            "sensing area");
-                    s.circles.push_back({centre, radius, "sensor", static_cast<int>(k)});
-                }
-                if (pn.has("inside_polygon"))
-                {
-                    OcpScenario::Polygon polygon{{}, static_cast<int>(k), weight};
-                    addPolygon(pn, "inside_polygon", phase, polygon.vertices);
-                    s.polygons.push_back(std::move(polygon));
-                }
-
-                const YamlReader g = pn.child("guess");
-                g.allowOnly({"path", "duration"});
-                const std::vector<Eigen::Vector2d> route = points(g, "path", 2);
-                Eigen::MatrixXd waypoints(static_cast<Eigen::Index>(route.size()), 2);
-                double length = 0.0;
-                for (std::size_t i = 0; i < route.size(); ++i)
-                {
-                    waypoints.row(static_cast<Eigen::Index>(i)) = route[i].transpose();
-                    if (i > 0)
-                        length += (route[i] - route[i - 1]).norm();
-                }
-                // Default: flown at the mid speed of the bounds (1 L/s when unbounded).
-                const double cruise = speedMax < inf ? 0.5 * (speedMin + speedMax) : 1.0;
-                const double fallback = std::max(length / cruise, phase.durationLower());
-                const double duration =
-                    number(g, "duration", fallback > 0.0 ? fallback : 1.0, tiny, inf, "> 0");
-                phase.setGuess(PhaseGuess::fromPath(waypoints, duration));
-                s.problem.addPhase(std::move(phase));
-            }
-
-            if (r.has("links"))
-            {
-                const std::vector<YamlReader> links = r.list("links", false);
-                if (links.size() + 1 != phases.size())
-                    r.fail("links", "expected a list of " + std::to_string(phases.size() - 1) +
-                                        " entries, one per phase boundary");
-                for (std::size_t k = 0; k < links.size(); ++k)
-                {
-                    links[k].allowOnly({"position", "velocity", "input"});
-                    std::vector<bool> state = linkFlags(links[k], "position");
-                    const std::vector<bool> velocity = linkFlags(links[k], "velocity");
-                    state.insert(state.end(), velocity.begin(), velocity.end());
-                    s.problem.setLink(k, PhaseLink{state, linkFlags(links[k], "input")});
-                }
-            }
-
-            if (r.has("solver"))
-            {
-                const YamlReader so = r.child("solver");
-                so.allowOnly({"tolerance", "max_iterations", "check_subsamples", "check_tolerance",
-                              "max_refinements", "bisection_rounds", "back_off_factor", "back_off_tolerances",
-                              "mu_strategy", "ipopt", "initial_margin", "hessian", "multi_start"});
-                OcpSolver::Options &o = s.solver;
-                if (so.has("multi_start"))
-                {
-                    const YamlReader m = so.child("multi_start");
-                    m.allowOnly({"starts", "seed", "position_sigma", "duration_sigma"});
-                    OcpSolver::MultiStart &ms = o.multiStart;
-                    ms.starts = integer(m, "starts", ms.starts, 1);
-                    ms.seed = static_cast<std::uint64_t>(integer(m, "seed", static_cast<long long>(ms.seed),
-                                                                 0, std::numeric_limits<long long>::max(),
-                                                                 "an integer >= 0"));
-                    ms.positionSigma = number(m, "position_sigma", ms.positionSigma, 0.0, inf, ">= 0");
-                    ms.durationSigma = number(m, "duration_sigma", ms.durationSigma, 0.0, inf, ">= 0");
-                }
-                o.tolerance = number(so, "tolerance", o.tolerance, tiny, 1.0, "in (0, 1]");
-                o.maxIterations = integer(so, "max_iterations", o.maxIterations, 1);
-                o.checkSubsamples = integer(so, "check_subsamples", o.checkSubsamples, 1);
-                o.checkTolerance = number(so, "check_tolerance", o.checkTolerance, 0.0, inf, ">= 0");
-                o.maxRefinements = integer(so, "max_refinements", o.maxRefinements, 0);
-                o.bisectionRounds = integer(so, "bisection_rounds", o.bisectionRounds, 0);
-                o.backOffFactor = number(so, "back_off_factor", o.backOffFactor, 0.0, inf, ">= 0");
-                o.backOffTolerances =
-                    number(so, "back_off_tolerances", o.backOffTolerances, 0.0, inf, ">= 0");
-                o.muStrategy = text(so, "mu_strategy", o.muStrategy);
-                if (so.has("initial_margin"))
-                {
-                    const YamlReader m = so.child("initial_margin");
-                    for (const auto &entry : m.node())
-                    {
-                        const std::string name = entry.first.as<std::string>();
-                        o.initialMargins.emplace_back(name, m.number(name, 0.0, inf, ">= 0"));
-                    }
-                }
-                if (so.has("ipopt"))
-                {
-                    const YamlReader ipopt = so.child("ipopt");
-                    for (const auto &entry : ipopt.node())
-                        o.ipoptOptions.emplace_back(entry.first.as<std::string>(),
-                                                    ipopt.text(entry.first.as<std::string>()));
-                }
-                if (o.muStrategy != "monotone" && o.muStrategy != "adaptive")
-                    so.fail("mu_strategy", "expected 'monotone' or 'adaptive', got '" + o.muStrategy + "'");
-                const std::string hessian = text(so, "hessian", "exact");
-                if (hessian != "exact" && hessian != "limited-memory")
-                    so.fail("hessian", "expected 'exact' or 'limited-memory', got '" + hessian + "'");
-                o.limitedMemoryHessian = hessian == "limited-memory";
-            }
-            try
-            {
-                s.problem.validate();
-            }
-            catch (const std::invalid_argument &e)
-            {
-                throw ScenarioError(path, r.line(), "", e.what());
-            }
-            return s;
+        OcpScenario OcpScenarioLoader::parse(const std::string &text, const std::string &origin)
+        {
+            const YAML::Node root = YamlReader::parse(text, origin);
+            return YamlReader::guarded(origin, [&] { return read(root, origin); });
         }
     }  // namespace ocp
 }  // namespace ompl_formation

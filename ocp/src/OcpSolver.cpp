@@ -118,6 +118,21 @@ namespace ompl_formation
             progress_ = std::move(progress);
         }
 
+        bool OcpSolver::acceptsIpoptOption(const std::string &name, const std::string &value)
+        {
+            IpoptSession session("formation-ocp");
+            session.app().Jnlst()->DeleteAllJournals();  // the check prints nothing ("not a valid option")
+            try
+            {
+                session.setFromText(name, value);
+                return true;
+            }
+            catch (const std::invalid_argument &)
+            {
+                return false;
+            }
+        }
+
         OcpSolver::Result OcpSolver::solve(const MultiPhaseProblem &problem) const
         {
             const Clock::time_point start = Clock::now();

@@ -86,6 +86,11 @@ namespace ompl_formation
             if (steps < 2.0)
                 throw std::invalid_argument(
                     "TimeParameterization: the total time must be at least 2 time steps");
+            // Before the cast, which is undefined beyond unsigned int (scenario files are checked at load).
+            if (steps > Scenario::SmootherSettings::maxSteps)
+                throw std::invalid_argument("TimeParameterization: the total time must be at most " +
+                                            std::to_string(Scenario::SmootherSettings::maxSteps) +
+                                            " time steps");
             return static_cast<unsigned int>(steps);
         }
         double longest = 0.0;

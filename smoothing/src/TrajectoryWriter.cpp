@@ -41,10 +41,18 @@ namespace ompl_formation
     TrajectoryWriter::TrajectoryWriter(const FormationSetup &setup)
         : scenario_(setup.getScenario().name),
           pointing_(setup.getScenario().pointing),
-          constraints_(setup.getConstraintModel()->getConstraints())
+          constraints_(setup.getConstraintModel()->getConstraints()),
+          nearMargin_(setup.getScenario().collisionRadius)
     {
         for (const auto &s : setup.getScenario().spacecraft)
             names_.push_back(s.name);
+    }
+
+    void TrajectoryWriter::setNearMargin(double margin)
+    {
+        if (std::isnan(margin))
+            throw std::invalid_argument("TrajectoryWriter::setNearMargin: expected a number, got NaN");
+        nearMargin_ = margin;
     }
 
     void TrajectoryWriter::check(const Trajectory &trajectory) const
@@ -143,23 +151,38 @@ namespace ompl_formation
             w.endObject();
         }
         w.endArray();
-        // Every constraint's margins per point; pointing ones also their cosine z^T y, the inertial body
-        // vector y and the cone axis z per point (seed Figs. 2.2-2.3, 2.6-2.9).
+        // Every pointing constraint's margins per point, and every collision pair's that comes within the
+        // near margin, pointing ones also their cosine z^T y, the inertial body vector y and the cone axis
+        // z per point (seed Figs. 2.2-2.3, 2.6-2.9). The snapshots are made once: per constraint they
+        // would cost spacecraft x steps x constraints.
+        std::vector<FormationSnapshot> snapshots;
+        snapshots.reserve(last + 1);
+        for (unsigned int k = 0; k <= last; ++k)
+            snapshots.push_back(trajectory.snapshot(k));
+        std::size_t pairs = 0, pairsWritten = 0;
+        Eigen::VectorXd safe(last + 1), real(last + 1), cosine(last + 1);
         w.beginArray("constraints");
         for (const FormationConstraintPtr &c : constraints_)
         {
             const auto *pointing = dynamic_cast<const PointingConstraint *>(c.get());
-            Eigen::VectorXd safe(last + 1), real(last + 1), cosine(last + 1);
+            for (unsigned int k = 0; k <= last; ++k)
+                real(k) = c->margin(snapshots[k], ConstraintLimit::True);
+            if (!pointing)
+            {
+                ++pairs;
+                // NaN margins (a broken trajectory) are written, never hidden.
+                if (!(real.minCoeff() <= nearMargin_) && real.allFinite())
+                    continue;
+                ++pairsWritten;
+            }
             std::vector<Eigen::Vector3d> vectors, axes;
             for (unsigned int k = 0; k <= last; ++k)
             {
-                const FormationSnapshot snap = trajectory.snapshot(k);
-                safe(k) = c->margin(snap, ConstraintLimit::Safe);
-                real(k) = c->margin(snap, ConstraintLimit::True);
+                safe(k) = c->margin(snapshots[k], ConstraintLimit::Safe);
                 if (pointing)
                 {
-                    vectors.push_back(pointing->inertialVector(snap));
-                    axes.push_back(pointing->direction(snap));
+                    vectors.push_back(pointing->inertialVector(snapshots[k]));
+                    axes.push_back(pointing->direction(snapshots[k]));
                     cosine(k) = axes.back().dot(vectors.back());
                 }
             }
@@ -190,6 +213,9 @@ namespace ompl_formation
             w.endObject();
         }
         w.endArray();
+        w.field("near_margin", nearMargin_);
+        w.field("collision_pairs", static_cast<long long>(pairs));
+        w.field("collision_pairs_written", static_cast<long long>(pairsWritten));
         if (result)
         {
             const TrajectoryVerification &v = result->verification;

@@ -1,13 +1,13 @@
 #include "ompl_formation/spaces/ScenarioLoader.h"
 
 #include "YamlReader.h"
+#include "ompl_formation/common/InputFile.h"
 #include "ompl_formation/spaces/FormationSnapshot.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -17,6 +17,10 @@ namespace ompl_formation
     namespace
     {
         constexpr double inf = std::numeric_limits<double>::infinity();
+        /** Smallest positive double: the lower bound of a field that must be above 0. */
+        constexpr double positive = std::numeric_limits<double>::min();
+        /** Largest workspace coordinate (docs/scenarios.md). */
+        constexpr double maxCoordinate = 1e12;
 
         /** The fields every scenario file starts with. */
         template <class S>
@@ -36,6 +40,10 @@ namespace ompl_formation
             ws.allowOnly({"lower", "upper"});
             lower = ws.vector("lower", dim);
             upper = ws.vector("upper", dim);
+            // Squared distances and the state space's extent must stay finite.
+            for (const char *key : {"lower", "upper"})
+                if ((std::string(key) == "lower" ? lower : upper).cwiseAbs().maxCoeff() > maxCoordinate)
+                    ws.fail(key, "expected coordinates within +-1e12 length units");
             if (!(lower.array() < upper.array()).all())
                 ws.fail("upper", "expected every upper bound above the lower bound");
         }
@@ -73,10 +81,13 @@ namespace ompl_formation
             {
                 if (a.has("axis") || a.has("angle_deg"))
                     a.fail("quaternion", "expected either quaternion or axis and angle_deg, not both");
-                const Eigen::VectorXd q = a.vector("quaternion", 4);
-                if (!(q.norm() > 1e-12))
+                // Scaled first: the norm of [1e308, 1e308, 0, 0] overflows.
+                Eigen::VectorXd q = a.vector("quaternion", 4);
+                const double scale = q.cwiseAbs().maxCoeff();
+                if (!(scale > 0.0) || !((q / scale).norm() * scale > 1e-12))
                     a.fail("quaternion", "expected a non-zero quaternion [x, y, z, w]");
-                return Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized();
+                q = (q / scale).normalized();
+                return Eigen::Quaterniond(q[3], q[0], q[1], q[2]);
             }
             const Eigen::Vector3d axis = a.direction("axis");
             const double angle = a.number("angle_deg", -360.0, 360.0, "an angle in [-360, 360] degrees");
@@ -172,16 +183,44 @@ namespace ompl_formation
             const YamlReader p = root.child("planner");
             p.allowOnly({"time_limit", "range", "ka", "seed", "step"});
             if (p.has("time_limit"))
-                settings.timeLimit = p.number("time_limit", 0.0, inf, "a positive time in seconds");
+                settings.timeLimit = p.number("time_limit", positive, Scenario::PlannerSettings::maxTimeLimit,
+                                              "a positive time of at most 1e6 seconds");
             if (p.has("range"))
                 settings.range = p.number("range", 0.0, inf, "a non-negative distance");
             if (p.has("ka"))
                 settings.ka = p.number("ka", 0.0, inf, "a non-negative weight");
             if (p.has("seed"))
+            {
                 settings.seed = p.count("seed");
+                if (*settings.seed < 1 || *settings.seed > Scenario::PlannerSettings::maxSeed)
+                    p.fail("seed",
+                           "expected an integer in [1, 4294967295], got " + std::to_string(*settings.seed));
+            }
             if (p.has("step"))
                 settings.step = p.number("step", 1e-12, inf, "a positive step length");
             return settings;
+        }
+
+        /** The step count of smoother \a s: T / dT when both are given, else at least a straight crossing
+            of the workspace diagonal at the nominal speed (1 length unit per s, TimeParameterization). */
+        void checkSteps(const Scenario &sc, const YamlReader &s)
+        {
+            const double dt = sc.smoother.timeStep.value_or(1.0);  // TimeParameterization's default
+            const std::string key = sc.smoother.timeStep ? "time_step" : "total_time";
+            const auto limit = static_cast<double>(Scenario::SmootherSettings::maxSteps);
+            if (sc.smoother.totalTime)
+            {
+                const double steps = std::ceil(*sc.smoother.totalTime / dt - 1e-9);
+                std::ostringstream m;
+                m << "total_time / time_step gives " << steps << " steps; expected 2 to "
+                  << Scenario::SmootherSettings::maxSteps;
+                if (steps < 2.0 || steps > limit)
+                    s.fail(key, m.str());
+            }
+            else if ((sc.upperBound - sc.lowerBound).norm() / dt > limit)
+                s.fail(key, "expected a time step of at least the workspace diagonal / " +
+                                std::to_string(Scenario::SmootherSettings::maxSteps) +
+                                " s (a straight crossing at 1 length unit per s must fit in the step limit)");
         }
 
         void readSettings(Scenario &sc, const YamlReader &root)
@@ -205,6 +244,7 @@ namespace ompl_formation
                     sc.smoother.totalTime = s.number("total_time", 1e-9, inf, "a positive time in seconds");
                 if (s.has("time_step"))
                     sc.smoother.timeStep = s.number("time_step", 1e-9, inf, "a positive time in seconds");
+                checkSteps(sc, s);
             }
         }
 
@@ -241,7 +281,7 @@ namespace ompl_formation
             {
                 s.allowOnly({"name", "start", "goal", "instruments", "inertia"});
                 Scenario::Spacecraft craft;
-                craft.name = s.text("name");
+                craft.name = s.name("name");
                 if (sc.findSpacecraft(craft.name) >= 0)
                     s.fail("name", "duplicate spacecraft name '" + craft.name + "'");
                 readPose(s, "start", craft.startPosition, craft.startAttitude, craft.startLine);
@@ -307,42 +347,12 @@ namespace ompl_formation
 
     namespace
     {
-        YAML::Node document(const std::string &text, const std::string &origin)
-        {
-            try
-            {
-                return YAML::Load(text);
-            }
-            catch (const YAML::ParserException &e)
-            {
-                throw ScenarioError(origin, e.mark.line + 1, "", "malformed YAML: " + e.msg);
-            }
-        }
-
-        /** Runs \a read on the document, turning yaml-cpp's own exceptions into ScenarioError. */
+        /** Runs \a read on the one document of \a text, every YAML problem a ScenarioError. */
         template <class Read>
         auto guarded(const std::string &text, const std::string &origin, Read read)
         {
-            const YAML::Node doc = document(text, origin);
-            try
-            {
-                return read(doc);
-            }
-            catch (const YAML::Exception &e)
-            {
-                throw ScenarioError(origin, e.mark.line + 1, "",
-                                    std::string("unexpected YAML content: ") + e.msg);
-            }
-        }
-
-        std::string fileText(const std::string &path)
-        {
-            std::ifstream in(path);
-            if (!in)
-                throw ScenarioError(path, 0, "", "cannot open the file");
-            std::stringstream buffer;
-            buffer << in.rdbuf();
-            return buffer.str();
+            const YAML::Node doc = YamlReader::parse(text, origin);
+            return YamlReader::guarded(origin, [&] { return read(doc); });
         }
 
         Eigen::Vector2d inside(const YamlReader &r, const std::string &key, const Eigen::Vector2d &lo,
@@ -410,7 +420,7 @@ namespace ompl_formation
 
     Scenario ScenarioLoader::load(const std::string &path)
     {
-        return parse(fileText(path), path);
+        return parse(InputFile::read(path), path);
     }
 
     PlaneScenario ScenarioLoader::parsePlane(const std::string &text, const std::string &origin)
@@ -420,12 +430,12 @@ namespace ompl_formation
 
     PlaneScenario ScenarioLoader::loadPlane(const std::string &path)
     {
-        return parsePlane(fileText(path), path);
+        return parsePlane(InputFile::read(path), path);
     }
 
     std::string ScenarioLoader::kindOf(const std::string &path)
     {
-        return guarded(fileText(path), path,
+        return guarded(InputFile::read(path), path,
                        [&](const YAML::Node &doc) -> std::string
                        {
                            if (!doc.IsMap())

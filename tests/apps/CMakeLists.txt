@@ -1,3 +1,5 @@
 formation_add_test(test_formation_plan FormationPlanTest.cpp)
 target_compile_definitions(test_formation_plan PRIVATE FORMATION_PLAN="$<TARGET_FILE:formation-plan>")
 add_dependencies(test_formation_plan formation-plan)
+formation_add_test(test_output_directory OutputDirectoryTest.cpp)
+target_link_libraries(test_output_directory PRIVATE formation_app_support)

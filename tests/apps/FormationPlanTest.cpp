@@ -8,7 +8,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/file.h>
 #include <sys/wait.h>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -239,4 +243,80 @@ TEST_CASE("formation-plan keeps the verified path's summary when no trajectory p
     CHECK(summary.find("\"path_length\": null") == std::string::npos);
     CHECK(summary.find("\"trajectory_feasible\": false") != std::string::npos);
     CHECK(summary.find("\"dynamics\": \"zoh\"") != std::string::npos);
+}
+
+TEST_CASE("formation-plan refuses time limits, ranges and seeds it would not honour", "[apps][hostile]")
+{
+    const fs::path dir = freshDir("limits");
+    const fs::path out = dir / "out";
+    const std::string scenario = scenarioPath("simple_maneuver") + " --out " + out.string();
+    using Catch::Matchers::Contains;
+    // 1e10 s overflowed the deadline: planning stopped at once.
+    Run r = run(scenario + " --time-limit 1e10", dir);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains("--time-limit expects a time in (0, 1e6] s, got 1e+10"));
+    r = run(scenario + " --time-limit inf", dir);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains("--time-limit expects"));
+    r = run(scenario + " --time-limit 0", dir);
+    CHECK(r.code == 2);
+    r = run(scenario + " --range -5", dir);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains("--range expects a finite distance >= 0, got -5"));
+    // -1 wrapped to 2^64 - 1 and was recorded as -1; 0 ran as seed 1 while the summary said 0.
+    r = run(scenario + " --seed -1", dir);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains("--seed expects an integer in [1, 4294967295], got '-1'"));
+    r = run(scenario + " --seed 0", dir);
+    CHECK(r.code == 2);
+    r = run(scenario + " --seed 4294967296", dir);
+    CHECK(r.code == 2);
+    CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("formation-plan: a directory holds one run's results, listed in summary.json", "[apps][hostile]")
+{
+    const fs::path dir = freshDir("one_run");
+    const fs::path out = dir / "out";
+    Run r = run(scenarioPath("simple_maneuver") + " --smoother none --out " + out.string(), dir);
+    REQUIRE(r.code == 0);
+    CHECK(fs::exists(out / "trajectory.json"));
+    CHECK(readText(out / "summary.json")
+              .find("\"files\": [\"path.csv\", \"path.json\", \"trajectory.csv\", \"trajectory.json\", "
+                    "\"summary.json\"]") != std::string::npos);
+    // A plane run writes no trajectory: the formation run's trajectory files must not stay beside it.
+    r = run(scenarioPath("narrow_passage_2d") + " --out " + out.string(), dir);
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    CHECK_FALSE(fs::exists(out / "trajectory.json"));
+    CHECK_FALSE(fs::exists(out / "trajectory.csv"));
+    CHECK(readText(out / "summary.json").find("\"files\": [\"path.csv\", \"path.json\", \"summary.json\"]") !=
+          std::string::npos);
+    CHECK(readText(out / "summary.json").find("\"kind\": \"plane\"") != std::string::npos);
+    // Nothing but the results, the hidden lock file and no leftover temporary file.
+    for (const auto &e : fs::directory_iterator(out))
+        CHECK((e.path().filename() == ".lock" || e.path().filename().string().find('.') != 0));
+}
+
+TEST_CASE("formation-plan fails at once, before planning, on a locked or unusable output directory",
+          "[apps][hostile]")
+{
+    const fs::path dir = freshDir("locked");
+    const fs::path out = dir / "out";
+    fs::create_directories(out);
+    const int lock = ::open((out / ".lock").c_str(), O_RDWR | O_CREAT, 0644);
+    REQUIRE(lock >= 0);
+    REQUIRE(::flock(lock, LOCK_EX | LOCK_NB) == 0);  // as a running formation-plan holds it
+    Run r = run(scenarioPath("simple_maneuver") + " --out " + out.string(), dir);
+    ::close(lock);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Matchers::Contains("another formation-plan run is writing its results there"));
+    CHECK(r.err.find("planning with") == std::string::npos);
+    CHECK_FALSE(fs::exists(out / "summary.json"));
+
+    // A file where the directory should be: refused before planning as well.
+    std::ofstream(dir / "file") << "x";
+    r = run(scenarioPath("simple_maneuver") + " --out " + (dir / "file").string(), dir);
+    CHECK(r.code == 2);
+    CHECK(r.err.find("planning with") == std::string::npos);
 }

@@ -1,1 +1,3 @@
 formation_add_test(test_json_writer JsonWriterTest.cpp)
+formation_add_test(test_input_file InputFileTest.cpp)
+formation_add_test(test_atomic_file AtomicFileTest.cpp)

@@ -37,3 +37,18 @@ TEST_CASE("numbers round-trip and non-finite ones become null", "[json]")
     CHECK(JsonWriter::number(std::nan("")) == "null");
     CHECK(JsonWriter::number(INFINITY) == "null");
 }
+
+TEST_CASE("strings stay valid JSON whatever their bytes", "[json][hostile]")
+{
+    using ompl_formation::JsonWriter;
+    CHECK(JsonWriter::quoted("a,\"b\"\n\\") == "\"a,\\\"b\\\"\\n\\\\\"");
+    CHECK(JsonWriter::quoted(std::string("\x01", 1)) == "\"\\u0001\"");
+    // Well-formed UTF-8 is kept; a stray byte, an overlong form or a surrogate becomes U+FFFD.
+    CHECK(JsonWriter::quoted("\xc3\xa9\xe2\x82\xac\xf0\x9f\x9a\x80") ==
+          "\"\xc3\xa9\xe2\x82\xac\xf0\x9f\x9a\x80\"");
+    CHECK(JsonWriter::quoted("a\xff"
+                             "b") == "\"a\\ufffdb\"");
+    CHECK(JsonWriter::quoted("\xc0\xaf") == "\"\\ufffd\\ufffd\"");
+    CHECK(JsonWriter::quoted("\xed\xa0\x80") == "\"\\ufffd\\ufffd\\ufffd\"");
+    CHECK(JsonWriter::quoted("\xe2\x82") == "\"\\ufffd\\ufffd\"");  // cut short
+}

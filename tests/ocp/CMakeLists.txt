@@ -4,6 +4,7 @@ formation_add_test(test_ocp_analytic TestAnalytic.cpp)
 formation_add_test(test_ocp_seed_problems TestSeedProblems.cpp)
 formation_add_test(test_ocp_bound TestMinimumTimeBound.cpp)
 formation_add_test(test_ocp_multi_start TestMultiStart.cpp)
+formation_add_test(test_ocp_scenario_loader OcpScenarioLoaderTest.cpp)
 
 # The app: a solved seed problem writes the documented files; a bad file exits 2 and writes nothing;
 # --starts/--seed reach summary.json (fields: name; file; exit code; starts, seed or -).

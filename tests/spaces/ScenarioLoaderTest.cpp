@@ -210,3 +210,125 @@ ellipses:
                Contains("p.yaml:7: field 'goal': expected a point inside"));
     CHECK_THAT(bad("kind: plane", "kind: plain"), Contains("p.yaml:1: field 'kind': expected 'plane'"));
 }
+
+TEST_CASE("a key given twice is an error naming both lines", "[scenario][hostile]")
+{
+    CHECK_THAT(errorOf(replaced("collision_radius: 2\n", "collision_radius: 2\ncollision_radius: 5\n")),
+               Catch::Matchers::Contains(
+                   "bad.yaml:6: field 'collision_radius': duplicate key (first given on line 5)"));
+    // Nested maps too.
+    CHECK_THAT(errorOf(replaced("sun: [0, 0, 1]", "sun: [0, 0, 1]\n  sun: [1, 0, 0]")),
+               Catch::Matchers::Contains("bad.yaml:8: field 'sun': duplicate key (first given on line 7)"));
+}
+
+TEST_CASE("a second YAML document is an error, not ignored", "[scenario][hostile]")
+{
+    CHECK_THAT(errorOf(valid + "---\nname: other\n"),
+               Catch::Matchers::Contains("expected one YAML document, got 2"));
+}
+
+TEST_CASE("a non-scalar key is an error, not a crash", "[scenario][hostile]")
+{
+    CHECK_THAT(errorOf("[]: 1\n"), Catch::Matchers::Contains("bad.yaml:1: expected a plain text key"));
+    CHECK_THAT(errorOf(replaced("sun: [0, 0, 1]", "? [a, b]\n  : [0, 0, 1]")),
+               Catch::Matchers::Contains("expected a plain text key"));
+}
+
+TEST_CASE("aliases that expand without bound are refused", "[scenario][hostile]")
+{
+    // Each level doubles: 2^40 nodes from a few hundred bytes.
+    std::string laughs = "a0: &a0 [x, x]\n";
+    for (int i = 1; i <= 40; ++i)
+        laughs += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [*a" + std::to_string(i - 1) +
+                  ", *a" + std::to_string(i - 1) + "]\n";
+    CHECK_THAT(errorOf(laughs), Catch::Matchers::Contains("YAML aliases expand to more nodes"));
+}
+
+TEST_CASE("spacecraft names that would break CSV or JSON are refused", "[scenario][hostile]")
+{
+    using Catch::Matchers::Contains;
+    CHECK_THAT(errorOf(replaced("- name: sc1", "- name: \"sc,\\\"1\"")),
+               Contains("bad.yaml:9: field 'spacecraft[0].name': expected a non-empty name without commas"));
+    CHECK_THAT(errorOf(replaced("- name: sc1", "- name: \"sc\\n1\"")),
+               Contains("field 'spacecraft[0].name'"));
+    CHECK_THAT(errorOf(replaced("- name: sc1", "- name: \"sc\\x01\"")),
+               Contains("expected text without control characters"));
+    CHECK_THAT(errorOf(replaced("description: test pair", "description: \"\xff\xfe\"")),
+               Contains("field 'description': expected UTF-8 text"));
+}
+
+TEST_CASE("planner time limits are positive, finite and at most 1e6 s", "[scenario][hostile]")
+{
+    using Catch::Matchers::Contains;
+    // 0 used to pass the loader and fail later as "--time-limit must be positive", without the place.
+    CHECK_THAT(errorOf(valid + "planner: {time_limit: 0}\n"),
+               Contains("field 'planner.time_limit': got 0, expected a positive time of at most 1e6"));
+    // 1e308 used to overflow the deadline, so that planning stopped at once.
+    CHECK_THAT(errorOf(valid + "planner: {time_limit: 1e308}\n"),
+               Contains("field 'planner.time_limit': got 1e+308"));
+    CHECK_THAT(errorOf(valid + "planner: {time_limit: .inf}\n"),
+               Contains("field 'planner.time_limit': expected a number"));
+    CHECK(ScenarioLoader::parse(valid + "planner: {time_limit: 1e6}\n", "ok.yaml").planner.timeLimit == 1e6);
+}
+
+TEST_CASE("planner seeds are in [1, 2^32 - 1], so the recorded seed is the one that ran",
+          "[scenario][hostile]")
+{
+    using Catch::Matchers::Contains;
+    CHECK_THAT(errorOf(valid + "planner: {seed: 0}\n"),
+               Contains("field 'planner.seed': expected an integer in [1, 4294967295]"));
+    CHECK_THAT(errorOf(valid + "planner: {seed: 4294967296}\n"), Contains("field 'planner.seed'"));
+    CHECK_THAT(errorOf(valid + "planner: {seed: -1}\n"), Contains("field 'planner.seed'"));
+    CHECK(ScenarioLoader::parse(valid + "planner: {seed: 4294967295}\n", "ok.yaml").planner.seed ==
+          4294967295ul);
+}
+
+TEST_CASE("the smoother's step count is checked when the file is read", "[scenario][hostile]")
+{
+    using Catch::Matchers::Contains;
+    // T / dT = 1e7 steps: 5.5 GB and a float-cast overflow before this check.
+    CHECK_THAT(
+        errorOf(valid + "smoother: {total_time: 45, time_step: 4.5e-6}\n"),
+        Contains(
+            "field 'smoother.time_step': total_time / time_step gives 1e+07 steps; expected 2 to 100000"));
+    // dT > T used to fail after planning, with files written.
+    CHECK_THAT(errorOf(valid + "smoother: {total_time: 1, time_step: 2}\n"),
+               Contains("field 'smoother.time_step': total_time / time_step gives 1 steps"));
+    // Only dT: a straight crossing of the 69.3-long diagonal at speed 1 must fit.
+    CHECK_THAT(errorOf(valid + "smoother: {time_step: 1e-4}\n"),
+               Contains("field 'smoother.time_step': expected a time step"));
+    const Scenario ok =
+        ScenarioLoader::parse(valid + "smoother: {total_time: 100000, time_step: 1}\n", "ok.yaml");
+    CHECK(*ok.smoother.totalTime == 100000.0);
+}
+
+TEST_CASE("a huge quaternion is normalized without overflow", "[scenario][hostile]")
+{
+    // ||[1e308, 1e308, 0, 0]|| overflows to inf; the attitude is a 180 deg turn about [1, 1, 0].
+    const Scenario sc = ScenarioLoader::parse(
+        replaced("quaternion: [0, 0, 0, 1]", "quaternion: [1e308, 1e308, 0, 0]"), "q.yaml");
+    const Eigen::Quaterniond &q = sc.spacecraft[1].startAttitude;
+    CHECK(q.x() == Approx(std::sqrt(0.5)));
+    CHECK(q.y() == Approx(std::sqrt(0.5)));
+    CHECK(q.w() == Approx(0.0).margin(1e-15));
+    // And a direction: [1e308, 1e308, 0] is [1, 1, 0] / sqrt(2).
+    const Scenario d = ScenarioLoader::parse(replaced("sun: [0, 0, 1]", "sun: [1e308, 1e308, 0]"), "d.yaml");
+    CHECK(d.pointing[1].inertialVector.x() == Approx(std::sqrt(0.5)));
+}
+
+TEST_CASE("a workspace beyond +-1e12 is refused with the place", "[scenario][hostile]")
+{
+    CHECK_THAT(
+        errorOf(replaced("lower: [-20, -20, -20], upper: [20, 20, 20]",
+                         "lower: [-1e308, -20, -20], upper: [1e308, 20, 20]")),
+        Catch::Matchers::Contains("bad.yaml:4: field 'workspace.lower': expected coordinates within +-1e12"));
+}
+
+TEST_CASE("directories, devices and oversized files are refused as scenario files", "[scenario][hostile]")
+{
+    using Catch::Matchers::Contains;
+    CHECK_THROWS_WITH(ScenarioLoader::load(FORMATION_SOURCE_DIR),
+                      Contains("expected a file, got a directory"));
+    // /dev/zero used to be read to 4.2 GB, then std::bad_alloc.
+    CHECK_THROWS_WITH(ScenarioLoader::load("/dev/zero"), Contains("/dev/zero: expected a regular file"));
+}

@@ -1,10 +1,10 @@
 #include "benchmark/BenchmarkConfig.h"
 
 #include "ompl_formation/planners/PlannerRegistry.h"
+#include "ompl_formation/common/InputFile.h"
 #include "ompl_formation/common/ScenarioError.h"
 
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <sstream>
@@ -200,12 +200,7 @@ namespace ompl_formation::apps
 
     BenchmarkConfig BenchmarkConfig::load(const std::string &path)
     {
-        std::ifstream in(path);
-        if (!in)
-            throw ScenarioError(path, 0, "", "cannot read the benchmark config");
-        std::stringstream text;
-        text << in.rdbuf();
-        return parse(text.str(), path);
+        return parse(InputFile::read(path), path);
     }
 
     BenchmarkConfig BenchmarkConfig::parse(const std::string &text, const std::string &origin)
