@@ -9,7 +9,20 @@ DEBIAN_PACKAGES := cmake g++ make pkg-config libompl-dev libeigen3-dev coinor-li
 	python3-yaml libopenblas0-serial ompl-demos libglpk-dev \
 	openmpi-bin libopenmpi-dev sqlite3
 
-.PHONY: all deps configure build demo test results clean
+# `make sanitize`: the whole suite built with AddressSanitizer and UndefinedBehaviorSanitizer in its own
+# build directory (cmake/FormationSanitize.cmake), under clang so that the libFuzzer harnesses are built
+# and run too (SANITIZE_CXX=g++ works, without them); reports fail the test that raised them. The
+# suppressions and their reasons are in tests/sanitize/. SANITIZE_EXCLUDE is a ctest -E regex of tests
+# left out (docs/testing.md says which and why).
+SANITIZE_DIR ?= build-sanitize
+SANITIZE_CXX ?= clang++-14
+SANITIZE_PACKAGES := clang-14 libclang-rt-14-dev
+SANITIZE_EXCLUDE ?=
+SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
+	UBSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/ubsan.supp:print_stacktrace=1:halt_on_error=1
+
+.PHONY: all deps configure build demo test sanitize results clean
 
 all: build
 
@@ -29,6 +42,14 @@ demo: build
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
+sanitize: deps
+	@bash cmake/install-deps.sh $(SANITIZE_PACKAGES)
+	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=$(SANITIZE_CXX) \
+		-DFORMATION_SANITIZE=ON
+	cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	cd $(SANITIZE_DIR) && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) \
+		$(if $(SANITIZE_EXCLUDE),-E '$(SANITIZE_EXCLUDE)')
+
 # Every benchmark config -> results/logs -> results/benchmarks.db (Planner Arena) and results/tables.md; the
 # coverage maps -> results/coverage; the smoother studies (benchmarks/configs/smoother_studies.txt) ->
 # results/smoother; formation-ocp on scenarios/ocp -> results/ocp; then the generated part of
@@ -43,4 +64,4 @@ results: build
 		$(if $(MPIRUN),--mpirun "$(MPIRUN)") $(or $(RESULTS_CONFIGS),$(filter-out %/ci_smoke.cfg,$(wildcard benchmarks/configs/*.cfg)))
 
 clean:
-	rm -rf $(BUILD_DIR) $(OUT)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(OUT)

@@ -21,9 +21,12 @@ endif()
 
 if(FORMATION_SANITIZE)
   # vptr: OMPL and Boost are not instrumented, and their types cross the library boundary.
+  # -g1: line tables for the reports, at a fraction of full debug information's build time.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+                      -fno-omit-frame-pointer -g1)
+  set(FORMATION_SANITIZE_LINK_FLAGS -fsanitize=address,undefined -fno-sanitize=vptr)
+  add_link_options(${FORMATION_SANITIZE_LINK_FLAGS})
+  string(REPLACE ";" " " FORMATION_SANITIZE_LINK_FLAGS "${FORMATION_SANITIZE_LINK_FLAGS}")
 endif()
 if(FORMATION_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)

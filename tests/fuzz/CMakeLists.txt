@@ -1,7 +1,7 @@
 # The loaders' fuzz harnesses (issue 18). Each one is replayed over its corpus (tests/fuzz/corpus/NAME:
 # seeds and every reproducer of a defect found, named after it) and the shipped files of its kind, as
 # an ordinary test of every build; under clang (FORMATION_FUZZ) each is also a libFuzzer program
-# fuzz-NAME, run as: build/tests/fuzz/fuzz-NAME -dict=... tests/fuzz/corpus/NAME (see docs/testing.md).
+# fuzz-NAME, run as docs/architecture.md ("Build and CI") says.
 set(fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 
 # formation_add_fuzzer(NAME HARNESS.cpp LIBRARY INPUTS...)
