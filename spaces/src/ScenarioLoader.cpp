@@ -305,7 +305,10 @@ namespace ompl_formation
             return sc;
         }
 
-        void checkPose(const Scenario &sc, const char *which, bool start)
+        /** Checks the start or goal of \a sc against its \a constraints (built once for both: with N
+            spacecraft they are N(N-1)/2 collision pairs). */
+        void checkPose(const Scenario &sc, const std::vector<FormationConstraintPtr> &constraints,
+                       const char *which, bool start)
         {
             for (std::size_t i = 0; i < sc.spacecraft.size(); ++i)
             {
@@ -323,7 +326,6 @@ namespace ompl_formation
             for (std::size_t i = 0; i < sc.spacecraft.size(); ++i)
                 snap.set(i, start ? sc.spacecraft[i].startPosition : sc.spacecraft[i].goalPosition,
                          start ? sc.spacecraft[i].startAttitude : sc.spacecraft[i].goalAttitude);
-            const auto constraints = sc.buildConstraints();
             const std::size_t numCollision = constraints.size() - sc.pointing.size();
             for (std::size_t k = 0; k < constraints.size(); ++k)
             {
@@ -449,7 +451,8 @@ namespace ompl_formation
 
     void ScenarioLoader::checkEndpoints(const Scenario &scenario)
     {
-        checkPose(scenario, "start", true);
-        checkPose(scenario, "goal", false);
+        const auto constraints = scenario.buildConstraints();
+        checkPose(scenario, constraints, "start", true);
+        checkPose(scenario, constraints, "goal", false);
     }
 }  // namespace ompl_formation

@@ -250,27 +250,24 @@ TEST_CASE("formation-plan refuses time limits, ranges and seeds it would not hon
     const fs::path dir = freshDir("limits");
     const fs::path out = dir / "out";
     const std::string scenario = scenarioPath("simple_maneuver") + " --out " + out.string();
-    using Catch::Matchers::Contains;
-    // 1e10 s overflowed the deadline: planning stopped at once.
-    Run r = run(scenario + " --time-limit 1e10", dir);
-    CHECK(r.code == 2);
-    CHECK_THAT(r.err, Contains("--time-limit expects a time in (0, 1e6] s, got 1e+10"));
-    r = run(scenario + " --time-limit inf", dir);
-    CHECK(r.code == 2);
-    CHECK_THAT(r.err, Contains("--time-limit expects"));
-    r = run(scenario + " --time-limit 0", dir);
-    CHECK(r.code == 2);
-    r = run(scenario + " --range -5", dir);
-    CHECK(r.code == 2);
-    CHECK_THAT(r.err, Contains("--range expects a finite distance >= 0, got -5"));
-    // -1 wrapped to 2^64 - 1 and was recorded as -1; 0 ran as seed 1 while the summary said 0.
-    r = run(scenario + " --seed -1", dir);
-    CHECK(r.code == 2);
-    CHECK_THAT(r.err, Contains("--seed expects an integer in [1, 4294967295], got '-1'"));
-    r = run(scenario + " --seed 0", dir);
-    CHECK(r.code == 2);
-    r = run(scenario + " --seed 4294967296", dir);
-    CHECK(r.code == 2);
+    // Each option and the message it must give (exit 2, nothing written). 1e10 s overflowed the
+    // deadline, so planning stopped at once; --seed -1 wrapped to 2^64 - 1 and was recorded as -1;
+    // --seed 0 ran as seed 1 while the summary said 0.
+    const std::pair<const char *, const char *> cases[] = {
+        {"--time-limit 1e10", "--time-limit expects a time in (0, 1e6] s, got 1e+10"},
+        {"--time-limit inf", "--time-limit expects a time in (0, 1e6] s, got inf"},
+        {"--time-limit 0", "--time-limit expects a time in (0, 1e6] s, got 0"},
+        {"--range -5", "--range expects a finite distance >= 0, got -5"},
+        {"--seed -1", "--seed expects an integer in [1, 4294967295], got '-1'"},
+        {"--seed 0", "--seed expects an integer in [1, 4294967295], got '0'"},
+        {"--seed 4294967296", "--seed expects an integer in [1, 4294967295], got '4294967296'"}};
+    for (const auto &[option, message] : cases)
+    {
+        const Run r = run(scenario + " " + option, dir);
+        INFO(option);
+        CHECK(r.code == 2);
+        CHECK_THAT(r.err, Catch::Matchers::Contains(message));
+    }
     CHECK_FALSE(fs::exists(out));
 }
 

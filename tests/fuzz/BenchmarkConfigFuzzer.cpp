@@ -1,20 +1,11 @@
 // libFuzzer harness: benchmark config text through BenchmarkConfig::parse (see ScenarioFuzzer.cpp).
-#include "benchmark/BenchmarkConfig.h"
-#include "ompl_formation/common/ScenarioError.h"
+#include "FuzzInput.h"
 
-#include <cstddef>
-#include <cstdint>
-#include <string>
+#include "benchmark/BenchmarkConfig.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
-    try
-    {
-        ompl_formation::apps::BenchmarkConfig::parse(std::string(reinterpret_cast<const char *>(data), size),
-                                                     "fuzz.cfg");
-    }
-    catch (const ompl_formation::ScenarioError &)
-    {
-    }
-    return 0;
+    return ompl_formation::fuzz::answer(data, size,
+                                        [](const std::string &text)
+                                        { ompl_formation::apps::BenchmarkConfig::parse(text, "fuzz.cfg"); });
 }
