@@ -28,6 +28,8 @@ namespace ompl_formation
             const std::vector<int> positionIndices{0, 1}, velocityIndices{2, 3}, inputIndices{4, 5};
 
             const double tiny = std::numeric_limits<double>::min();  // lower bound standing for "> 0"
+            // Largest nodes per phase and check sub-samples per interval (docs/ocp.md).
+            constexpr long long maxNodes = 10000, maxSubsamples = 1000;
 
             // Optional fields on top of YamlReader (which reads the required ones).
             double number(const YamlReader &r, const std::string &key, double fallback, double lo, double hi,
@@ -209,8 +211,10 @@ namespace ompl_formation
                     const YamlReader &pn = phases[k];
                     pn.allowOnly(
                         {"name", "nodes", "weight", "duration", "inside_circle", "inside_polygon", "guess"});
-                    Phase phase(text(pn, "name", "phase " + std::to_string(k + 1)), dynamics,
-                                integer(pn, "nodes", 20, 2));
+                    // Bounded: the guess and the NLP grow with the nodes (a fuzzed 1e8 ran for minutes).
+                    Phase phase(
+                        text(pn, "name", "phase " + std::to_string(k + 1)), dynamics,
+                        static_cast<int>(integer(pn, "nodes", 20, 2, maxNodes, "an integer in [2, 10000]")));
                     if (speedMin > 0.0 || speedMax < inf)  // squared norms: smooth (Eq. 4.41)
                         phase.addPathConstraint(std::make_shared<SquaredDistanceFunction>(velocityIndices),
                                                 speedMin * speedMin, speedMax * speedMax, "speed");
@@ -308,7 +312,8 @@ namespace ompl_formation
                     }
                     o.tolerance = number(so, "tolerance", o.tolerance, tiny, 1.0, "in (0, 1]");
                     o.maxIterations = integer(so, "max_iterations", o.maxIterations, 1);
-                    o.checkSubsamples = integer(so, "check_subsamples", o.checkSubsamples, 1);
+                    o.checkSubsamples = static_cast<int>(integer(so, "check_subsamples", o.checkSubsamples, 1,
+                                                                 maxSubsamples, "an integer in [1, 1000]"));
                     o.checkTolerance = number(so, "check_tolerance", o.checkTolerance, 0.0, inf, ">= 0");
                     o.maxRefinements = integer(so, "max_refinements", o.maxRefinements, 0);
                     o.bisectionRounds = integer(so, "bisection_rounds", o.bisectionRounds, 0);

@@ -90,3 +90,13 @@ TEST_CASE("OcpScenarioLoader: a bad solver.ipopt option is an error with file an
         OcpScenarioLoader::parse(valid + "solver:\n  ipopt: {acceptable_iter: 5}\n", "p.yaml");
     CHECK(ok.solver.ipoptOptions.size() == 1);
 }
+
+TEST_CASE("OcpScenarioLoader: node and sub-sample counts are bounded", "[ocp][hostile]")
+{
+    // 1e8 nodes passed the loader and took minutes building the guess (found by fuzzing).
+    CHECK_THAT(errorOf(valid.substr(0, valid.find("nodes: 5")) + "nodes: 100000000\n" +
+                       valid.substr(valid.find("nodes: 5") + 9)),
+               Contains("dir/p.yaml:9: field 'phases[0].nodes': expected an integer in [2, 10000]"));
+    CHECK_THAT(errorOf(valid + "solver: {check_subsamples: 1001}\n"),
+               Contains("field 'solver.check_subsamples': expected an integer in [1, 1000]"));
+}
