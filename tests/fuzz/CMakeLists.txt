@@ -4,8 +4,8 @@
 # fuzz-NAME, run as docs/architecture.md ("Build and CI") says.
 set(fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 
-# formation_add_fuzzer(NAME HARNESS.cpp LIBRARY INPUTS...)
-function(formation_add_fuzzer name harness library)
+# formation_add_fuzzer(NAME HARNESS.cpp LIBRARY RUNS INPUTS...): RUNS inputs in the short libFuzzer test.
+function(formation_add_fuzzer name harness library runs)
   add_executable(fuzz-replay-${name} ${harness} FuzzReplay.cpp)
   target_link_libraries(fuzz-replay-${name} PRIVATE ${library})
   formation_set_warnings(fuzz-replay-${name})
@@ -20,14 +20,15 @@ function(formation_add_fuzzer name harness library)
     # go to the first directory, in the build tree, never into the sources.
     file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/new_${name})
     add_test(NAME fuzz_run_${name}
-             COMMAND fuzz-${name} -runs=3000 -seed=1 -max_len=4096 ${CMAKE_CURRENT_BINARY_DIR}/new_${name}
+             COMMAND fuzz-${name} -runs=${runs} -seed=1 -max_len=4096 ${CMAKE_CURRENT_BINARY_DIR}/new_${name}
                      ${fuzz_corpus}/${name})
   endif()
 endfunction()
 
-formation_add_fuzzer(scenario ScenarioFuzzer.cpp ompl_formation::ompl_formation
+formation_add_fuzzer(scenario ScenarioFuzzer.cpp ompl_formation::ompl_formation 3000
                      ${fuzz_corpus}/scenario ${PROJECT_SOURCE_DIR}/scenarios)
-formation_add_fuzzer(ocp OcpFuzzer.cpp ompl_formation::ompl_formation
+# Fewer for ocp: an input can build phases of up to 10000 nodes and an Ipopt instance per option.
+formation_add_fuzzer(ocp OcpFuzzer.cpp ompl_formation::ompl_formation 300
                      ${fuzz_corpus}/ocp ${PROJECT_SOURCE_DIR}/scenarios/ocp)
-formation_add_fuzzer(benchmark_config BenchmarkConfigFuzzer.cpp formation_benchmark_support
+formation_add_fuzzer(benchmark_config BenchmarkConfigFuzzer.cpp formation_benchmark_support 3000
                      ${fuzz_corpus}/benchmark_config ${PROJECT_SOURCE_DIR}/benchmarks/configs)
