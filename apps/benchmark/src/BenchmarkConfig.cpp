@@ -1,8 +1,8 @@
 #include "benchmark/BenchmarkConfig.h"
 
-#include "ompl_formation/planners/PlannerRegistry.h"
 #include "ompl_formation/common/InputFile.h"
 #include "ompl_formation/common/ScenarioError.h"
+#include "ompl_formation/planners/PlannerRegistry.h"
 
 #include <filesystem>
 #include <functional>
