@@ -122,8 +122,8 @@ TEST_CASE("a bad problem file names the file, line and field", "[ocp]")
     {
         CHECK(e.line() == 9);
         CHECK(e.field() == "phases[0].nodes");
-        CHECK(std::string(e.what()).find(path + ":9: field 'phases[0].nodes': expected an integer >= 2") ==
-              0);
+        CHECK(std::string(e.what()).find(
+                  path + ":9: field 'phases[0].nodes': expected an integer in [2, 10000]") == 0);
     }
     const std::string missing = std::string(FORMATION_BINARY_DIR) + "/no_such_problem.yaml";
     CHECK_THROWS_AS(OcpScenarioLoader::load(missing), ompl_formation::ScenarioError);
