@@ -4,3 +4,5 @@ add_dependencies(test_formation_plan formation-plan)
 
 formation_add_test(test_viewer_page ViewerPageTest.cpp JsonValueTest.cpp)
 target_link_libraries(test_viewer_page PRIVATE formation_viewer)
+formation_add_test(test_output_directory OutputDirectoryTest.cpp)
+target_link_libraries(test_output_directory PRIVATE formation_app_support)

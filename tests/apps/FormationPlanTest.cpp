@@ -8,7 +8,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/file.h>
 #include <sys/wait.h>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -116,7 +120,7 @@ TEST_CASE("formation-plan solves the default scenario and the written path re-ve
     CHECK(fs::exists(dir / "trajectory.json"));
     // And the viewer of them all (docs/viewer.md; tests/viewer drives it in a browser).
     CHECK(fs::exists(dir / "view.html"));
-    CHECK(r.err.find("wrote " + dir.string() + "/view.html") != std::string::npos);
+    CHECK(r.err.find(",view.html,summary.json}") != std::string::npos);
 
     const FormationSetup setup(ScenarioLoader::load(scenarioPath("coupled_maneuver")));
     const auto path = readPath(setup, dir / "path.csv");
@@ -199,7 +203,7 @@ TEST_CASE("formation-plan --smoother none writes the plan itself, timed on its d
     INFO(r.err);
     REQUIRE(r.code == 0);
     CHECK(r.err.find("on its direct motions") != std::string::npos);
-    CHECK(r.err.find("/{path.csv,path.json,trajectory.csv,trajectory.json,summary.json}") !=
+    CHECK(r.err.find("/{path.csv,path.json,trajectory.csv,trajectory.json,view.html,summary.json}") !=
           std::string::npos);
     CHECK(fs::exists(dir / "trajectory.csv"));
     CHECK(fs::exists(dir / "trajectory.json"));
@@ -229,7 +233,7 @@ TEST_CASE("formation-plan keeps the verified path's summary when no trajectory p
     CHECK(r.code == 1);
     CHECK(r.err.find("path re-verified") != std::string::npos);
     CHECK(r.err.find("not solved; wrote " + out.string() +
-                     "/{path.csv,path.json,summary.json}; no trajectory "
+                     "/{path.csv,path.json,view.html,summary.json}; no trajectory "
                      "file was written") != std::string::npos);
     CHECK(fs::exists(out / "path.csv"));
     CHECK(fs::exists(out / "path.json"));
@@ -261,4 +265,78 @@ TEST_CASE("formation-plan on a plane file writes its geometry and margins into p
         ++margins;
     CHECK(margins == 2);  // one series per ellipse
     CHECK(fs::exists(dir / "view.html"));
+}
+
+TEST_CASE("formation-plan refuses time limits, ranges and seeds it would not honour", "[apps][hostile]")
+{
+    const fs::path dir = freshDir("limits");
+    const fs::path out = dir / "out";
+    const std::string scenario = scenarioPath("simple_maneuver") + " --out " + out.string();
+    // Each option and the message it must give (exit 2, nothing written). 1e10 s overflowed the
+    // deadline, so planning stopped at once; --seed -1 wrapped to 2^64 - 1 and was recorded as -1;
+    // --seed 0 ran as seed 1 while the summary said 0.
+    const std::pair<const char *, const char *> cases[] = {
+        {"--time-limit 1e10", "--time-limit expects a time in (0, 1e6] s, got 1e+10"},
+        {"--time-limit inf", "--time-limit expects a time in (0, 1e6] s, got inf"},
+        {"--time-limit 0", "--time-limit expects a time in (0, 1e6] s, got 0"},
+        {"--range -5", "--range expects a finite distance >= 0, got -5"},
+        {"--seed -1", "--seed expects an integer in [1, 4294967295], got '-1'"},
+        {"--seed 0", "--seed expects an integer in [1, 4294967295], got '0'"},
+        {"--seed 4294967296", "--seed expects an integer in [1, 4294967295], got '4294967296'"}};
+    for (const auto &[option, message] : cases)
+    {
+        const Run r = run(scenario + " " + option, dir);
+        INFO(option);
+        CHECK(r.code == 2);
+        CHECK_THAT(r.err, Catch::Matchers::Contains(message));
+    }
+    CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("formation-plan: a directory holds one run's results, listed in summary.json", "[apps][hostile]")
+{
+    const fs::path dir = freshDir("one_run");
+    const fs::path out = dir / "out";
+    Run r = run(scenarioPath("simple_maneuver") + " --smoother none --out " + out.string(), dir);
+    REQUIRE(r.code == 0);
+    CHECK(fs::exists(out / "trajectory.json"));
+    CHECK(readText(out / "summary.json")
+              .find("\"files\": [\"path.csv\", \"path.json\", \"trajectory.csv\", \"trajectory.json\", "
+                    "\"view.html\", \"summary.json\"]") != std::string::npos);
+    // A plane run writes no trajectory: the formation run's trajectory files must not stay beside it.
+    r = run(scenarioPath("narrow_passage_2d") + " --out " + out.string(), dir);
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    CHECK_FALSE(fs::exists(out / "trajectory.json"));
+    CHECK_FALSE(fs::exists(out / "trajectory.csv"));
+    CHECK(readText(out / "summary.json")
+              .find("\"files\": [\"path.csv\", \"path.json\", \"view.html\", \"summary.json\"]") !=
+          std::string::npos);
+    CHECK(readText(out / "summary.json").find("\"kind\": \"plane\"") != std::string::npos);
+    // Nothing but the results, the hidden lock file and no leftover temporary file.
+    for (const auto &e : fs::directory_iterator(out))
+        CHECK((e.path().filename() == ".lock" || e.path().filename().string().find('.') != 0));
+}
+
+TEST_CASE("formation-plan fails at once, before planning, on a locked or unusable output directory",
+          "[apps][hostile]")
+{
+    const fs::path dir = freshDir("locked");
+    const fs::path out = dir / "out";
+    fs::create_directories(out);
+    const int lock = ::open((out / ".lock").c_str(), O_RDWR | O_CREAT, 0644);
+    REQUIRE(lock >= 0);
+    REQUIRE(::flock(lock, LOCK_EX | LOCK_NB) == 0);  // as a running formation-plan holds it
+    Run r = run(scenarioPath("simple_maneuver") + " --out " + out.string(), dir);
+    ::close(lock);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Matchers::Contains("another formation-plan run is writing its results there"));
+    CHECK(r.err.find("planning with") == std::string::npos);
+    CHECK_FALSE(fs::exists(out / "summary.json"));
+
+    // A file where the directory should be: refused before planning as well.
+    std::ofstream(dir / "file") << "x";
+    r = run(scenarioPath("simple_maneuver") + " --out " + (dir / "file").string(), dir);
+    CHECK(r.code == 2);
+    CHECK(r.err.find("planning with") == std::string::npos);
 }

@@ -17,8 +17,10 @@ function(run what)
 endfunction()
 
 run("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+# The project's compiler and, under make sanitize, its sanitizer link flags.
 run("configuring the consumer" ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${WORK_DIR}/build
-  -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+  -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX}
+  "-DCMAKE_EXE_LINKER_FLAGS=${LINK_FLAGS}")
 run("building the consumer" ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 
 run("consumer" ${WORK_DIR}/build/consumer ${SCENARIO})

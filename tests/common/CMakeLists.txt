@@ -1,3 +1,5 @@
 formation_add_test(test_json_writer JsonWriterTest.cpp)
 formation_add_test(test_documented_keys DocumentedKeysTest.cpp)
 formation_add_test(test_architecture_doc ArchitectureDocTest.cpp)
+formation_add_test(test_input_file InputFileTest.cpp)
+formation_add_test(test_atomic_file AtomicFileTest.cpp)
