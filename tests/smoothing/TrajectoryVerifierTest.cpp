@@ -199,7 +199,9 @@ TEST_CASE("Certified margin at the scale of crossing_64", "[smoothing]")
     CHECK(v.minMarginCertified >= 0.0);
     CHECK(v.minMarginCertified <= v.minMarginFine);
     CHECK(v.certificationIncomplete == 0);
-    CHECK(seconds < 2.0);
+    // The work, not the clock: the pairs start 5 apart and drift slowly, so each (pair, step) is proven
+    // by its first evaluation, without bisecting.
+    CHECK(v.certificationEvaluations <= constraints.size() * steps);
 }
 
 TEST_CASE("Certified margin of the straight paths of crossing_64", "[smoothing]")
