@@ -1,5 +1,6 @@
 #include "IpoptSession.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
@@ -60,6 +61,11 @@ namespace ompl_formation
             require(options().SetNumericValue(name, number), name, value);
         else
             set(name, value);
+    }
+
+    double IpoptSession::bound(double b)
+    {
+        return std::isinf(b) ? std::copysign(2e19, b) : b;
     }
 
     std::string IpoptSession::statusName(Ipopt::ApplicationReturnStatus status)

@@ -40,6 +40,11 @@ namespace ompl_formation
             std::invalid_argument as set(). */
         void setFromText(const std::string &name, const std::string &value);
 
+        /** \brief Bound \a b as an NLP adapter hands it to Ipopt: an infinite bound as Ipopt's "none"
+            (|bound| >= nlp_lower/upper_bound_inf, 1e19 by default), so that its bound detection does not
+            depend on how it treats infinity; a finite bound as it is. */
+        static double bound(double b);
+
         /** \brief Ipopt's name of \a status, e.g. "Solve_Succeeded". */
         static std::string statusName(Ipopt::ApplicationReturnStatus status);
         /** \brief The same names for the solver's own return code (finalize_solution's). */

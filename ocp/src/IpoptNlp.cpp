@@ -9,15 +9,6 @@ namespace ompl_formation
 {
     namespace ocp
     {
-        namespace
-        {
-            // Ipopt treats |bound| >= 1e19 (nlp_lower/upper_bound_inf) as no bound.
-            double ipoptBound(double b)
-            {
-                return std::isinf(b) ? std::copysign(2e19, b) : b;
-            }
-        }  // namespace
-
         IpoptNlp::IpoptNlp(const HermiteSimpsonTranscription &transcription, const Point &start)
             : t_(transcription), start_(start)
         {
@@ -41,13 +32,13 @@ namespace ompl_formation
             t_.bounds(xl, xu, gl, gu);
             for (Ipopt::Index i = 0; i < n; ++i)
             {
-                x_l[i] = ipoptBound(xl[i]);
-                x_u[i] = ipoptBound(xu[i]);
+                x_l[i] = IpoptSession::bound(xl[i]);
+                x_u[i] = IpoptSession::bound(xu[i]);
             }
             for (Ipopt::Index i = 0; i < m; ++i)
             {
-                g_l[i] = ipoptBound(gl[i]);
-                g_u[i] = ipoptBound(gu[i]);
+                g_l[i] = IpoptSession::bound(gl[i]);
+                g_u[i] = IpoptSession::bound(gu[i]);
             }
             return true;
         }

@@ -14,7 +14,6 @@
 #include <iterator>
 #include <limits>
 #include <numeric>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 

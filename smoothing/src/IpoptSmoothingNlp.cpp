@@ -1,21 +1,11 @@
 #include "IpoptSmoothingNlp.h"
 
+#include "IpoptSession.h"
+
 #include <algorithm>
 
 namespace ompl_formation
 {
-    namespace
-    {
-        /** Where the program has no bound, Ipopt's own "none" (|bound| >= nlp_lower/upper_bound_inf,
-            1e19 by default), so that its bound detection does not depend on how it treats infinity. */
-        void clampInfinite(Ipopt::Number *values, std::size_t count)
-        {
-            constexpr double none = 1e20;
-            for (std::size_t v = 0; v < count; ++v)
-                values[v] = std::max(-none, std::min(none, values[v]));
-        }
-    }  // namespace
-
     IpoptSmoothingNlp::IpoptSmoothingNlp(SmoothingProgram &program, SmootherProgress progress)
         : program_(program), progress_(std::move(progress))
     {
@@ -60,10 +50,10 @@ namespace ompl_formation
             static_cast<std::size_t>(m) != program_.numRows())
             return false;
         program_.bounds(x_l, x_u, g_l, g_u);
-        clampInfinite(x_l, program_.numVariables());
-        clampInfinite(x_u, program_.numVariables());
-        clampInfinite(g_l, program_.numRows());
-        clampInfinite(g_u, program_.numRows());
+        for (double *values : {x_l, x_u})
+            std::transform(values, values + n, values, IpoptSession::bound);
+        for (double *values : {g_l, g_u})
+            std::transform(values, values + m, values, IpoptSession::bound);
         return true;
     }
 

@@ -40,7 +40,7 @@ namespace ompl_formation
         ~Problem() { glp_delete_prob(lp); }
     };
 
-    ProgramLp::ProgramLp(SmoothingProgram &program) : program_(program), lp_(std::make_shared<Problem>())
+    ProgramLp::ProgramLp(SmoothingProgram &program) : program_(program), lp_(std::make_unique<Problem>())
     {
         const std::size_t n = program.numVariables(), m = program.numRows();
         start_.resize(n);
@@ -88,6 +88,8 @@ namespace ompl_formation
             }
         glp_load_matrix(lp, static_cast<int>(ar.size() - 1), ia.data(), ja.data(), ar.data());
     }
+
+    ProgramLp::~ProgramLp() = default;
 
     bool ProgramLp::solve(SlpSmoother::LpMethod method)
     {

@@ -22,6 +22,9 @@ namespace ompl_formation
       public:
         /** \brief The LP of \a program (which must outlive it) about its starting point. */
         explicit ProgramLp(SmoothingProgram &program);
+        ~ProgramLp();
+        ProgramLp(const ProgramLp &) = delete;
+        ProgramLp &operator=(const ProgramLp &) = delete;
 
         /** \brief Solves with \a method; false if GLPK finds no optimum. */
         bool solve(SlpSmoother::LpMethod method);
@@ -35,7 +38,7 @@ namespace ompl_formation
         std::vector<double> start_, point_;
         double objectiveValue_{0.0};
         struct Problem;
-        std::shared_ptr<Problem> lp_;
+        std::unique_ptr<Problem> lp_;
     };
 }  // namespace ompl_formation
 
