@@ -5,6 +5,7 @@ formation_add_module(smoothing
   src/EulerDynamics.cpp
   src/ZohDynamics.cpp
   src/HeldInputDynamics.cpp
+  src/InteriorPointQp.cpp
   src/IpoptSmoother.cpp
   src/ProgramLp.cpp
   src/SlpSmoother.cpp
