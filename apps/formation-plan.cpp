@@ -78,7 +78,7 @@ namespace
         add("radius", po::value<std::string>(), "Random-Extend neighbourhood radius (ConnectorRRT)");
         add("max-connector-steps", po::value<std::string>(), "Extend steps per Connect (ConnectorRRT)");
         add("smoother", po::value(&o.smoother)->default_value(o.smoother),
-            "ipopt|slp|none: smooth the plan into a trajectory (formations; none writes the plan's own)");
+            "ipopt|slp|scp|none: smooth the plan into a trajectory (formations; none writes the plan's own)");
         add("cost", po::value(&o.cost)->default_value(o.cost),
             "l1|quadratic: the smoother's cost (Eqs. 2.30, 2.35)");
         add("decomposition", po::value(&o.decomposition),

@@ -9,6 +9,8 @@ formation_add_module(smoothing
   src/IpoptSmoother.cpp
   src/ProgramLp.cpp
   src/SlpSmoother.cpp
+  src/ScpSmoother.cpp
+  src/ScpSubproblem.cpp
   src/Smoother.cpp
   src/SmoothingProgram.cpp
   src/IpoptSmoothingNlp.cpp

@@ -122,6 +122,20 @@ namespace ompl_formation
         /** \brief Checks \a trajectory. \throws std::invalid_argument on a spacecraft count mismatch. */
         TrajectoryVerification verify(const Trajectory &trajectory) const;
 
+        /** \brief Per constraint of \a constraints, a proven lower bound of its true margin over the whole
+            continuous motion of \a trajectory (every instant of every step), each certified on its own
+            (as TrajectoryVerification::minMarginCertified, but a violation of one constraint does not
+            loosen the bounds of the others): >= 0 proves the constraint, < 0 means it is violated or
+            could not be proven within the limits. Used to accept or reject the moves of single
+            spacecraft (ScpSmoother). */
+        std::vector<double> certifiedMargins(
+            const Trajectory &trajectory, const std::vector<const FormationConstraint *> &constraints) const;
+        /** \brief Largest excursion (length, 0 inside) of spacecraft \a i of \a trajectory outside the
+            workspace bounds over its whole motion: the points and, exactly, the extreme of every
+            coordinate within every step (TrajectoryVerification::maxBoundsViolation, one spacecraft;
+            the propagated step ends are checked by verify() as well). */
+        double boundsExcursion(const Trajectory &trajectory, unsigned int i) const;
+
       private:
         /** Fills the certified fields of \a result (see TrajectoryVerification::minMarginCertified). */
         void certify(const Trajectory &trajectory, TrajectoryVerification &result) const;

@@ -1,5 +1,6 @@
 #include "ompl_formation/smoothing/SlpSmoother.h"
 
+#include "PositiveSetting.h"
 #include "ProgramLp.h"
 
 #include <glpk.h>
@@ -17,9 +18,7 @@ namespace ompl_formation
         /** \a value if it is positive. \throws std::invalid_argument otherwise. */
         double positive(double value, const char *what)
         {
-            if (!(value > 0.0))
-                throw std::invalid_argument(std::string("SlpSmoother: ") + what + " must be positive");
-            return value;
+            return positiveSetting(value, "SlpSmoother", what);
         }
 
         /** The constraints (pointers) of indices \a indices. */

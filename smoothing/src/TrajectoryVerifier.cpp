@@ -157,6 +157,10 @@ namespace ompl_formation
                 return out;
             }
 
+            /** Forgets the violations found so far, so that the next refine() proves or refutes its
+                constraint on its own (TrajectoryVerifier::certifiedMargins()). */
+            void forgetViolations() { worst_ = std::numeric_limits<double>::infinity(); }
+
           private:
             /** Records the margin \a m evaluated at fraction \a s (NaN counts as -infinity). */
             void witness(Outcome &out, double m, double s)
@@ -278,6 +282,80 @@ namespace ompl_formation
         }
     }
 
+    double TrajectoryVerifier::boundsExcursion(const Trajectory &trajectory, unsigned int i) const
+    {
+        const unsigned int last = trajectory.numSteps();
+        const DynamicsModel &model = trajectory.model();
+        double worst = 0.0;
+        for (unsigned int k = 0; k <= last; ++k)
+            worst = std::max(worst, excursion(trajectory.at(k, i).position, lower_, upper_));
+        if (model.type() == Scenario::Dynamics::Euler)
+            return worst;
+        // Between the points: under zoh a coordinate is r + v t + 1/2 T t^2, whose extreme inside the
+        // step is at its vertex t = -v / T; under euler it is linear, so the points (and the propagated
+        // ends, in verify()) hold the extremes.
+        for (unsigned int k = 0; k < last; ++k)
+        {
+            const SpacecraftSample &a = trajectory.at(k, i), &b = trajectory.at(k + 1, i);
+            for (int c = 0; c < 3; ++c)
+            {
+                if (a.force(c) == 0.0)
+                    continue;
+                const double s = -a.velocity(c) / (a.force(c) * trajectory.timeStep());
+                if (!(s > 0.0 && s < 1.0))
+                    continue;
+                Eigen::Vector3d r;
+                Eigen::Quaterniond q;
+                model.between(trajectory.inertia(i), a, b, trajectory.timeStep(), s, r, q);
+                worst = std::max(worst, excursion(r, lower_, upper_));
+            }
+        }
+        return worst;
+    }
+
+    std::vector<double> TrajectoryVerifier::certifiedMargins(
+        const Trajectory &trajectory, const std::vector<const FormationConstraint *> &constraints) const
+    {
+        const unsigned int n = trajectory.numSpacecraft();
+        std::vector<double> bounds(constraints.size(), std::numeric_limits<double>::infinity());
+        if (constraints.empty())
+            return bounds;
+        std::vector<std::vector<unsigned int>> involved;
+        std::vector<unsigned int> spacecraft;
+        std::vector<char> used(n, 0);
+        for (const FormationConstraint *c : constraints)
+        {
+            involved.push_back(c->spacecraft());
+            for (const unsigned int i : involved.back())
+                used[i] = 1;
+        }
+        for (unsigned int i = 0; i < n; ++i)
+            if (used[i])
+                spacecraft.push_back(i);
+        FormationSnapshot middle;
+        middle.resize(n);
+        std::vector<double> translation(n, 0.0), rotation(n, 0.0);
+        StepCertifier certifier(trajectory, limits_);
+        for (unsigned int k = 0; k < trajectory.numSteps(); ++k)
+        {
+            configureInterval(trajectory, k, 0.0, 1.0, spacecraft, middle, translation, rotation);
+            for (std::size_t c = 0; c < constraints.size(); ++c)
+            {
+                // A violation is settled: the bound of a refuted constraint is not refined further.
+                if (bounds[c] < 0.0)
+                    continue;
+                const double m = constraints[c]->margin(middle, ConstraintLimit::True);
+                const double bound = m - constraints[c]->stepBound(middle, translation, rotation);
+                certifier.forgetViolations();
+                bounds[c] = std::min(bounds[c], certifier
+                                                    .refine(*constraints[c], involved[c], k,
+                                                            orNegativeInfinity(m), orNegativeInfinity(bound))
+                                                    .bound);
+            }
+        }
+        return bounds;
+    }
+
     TrajectoryVerification TrajectoryVerifier::verify(const Trajectory &trajectory) const
     {
         const unsigned int n = trajectory.numSpacecraft(), last = trajectory.numSteps();
@@ -351,27 +429,7 @@ namespace ompl_formation
             boundary.offer(end.attitude.angularDistance(goal_.attitude[i]), "goal attitude", i, last);
             boundary.offer(std::max(first.velocity.norm(), first.rate.norm()), "rest at start", i, 0);
             boundary.offer(std::max(end.velocity.norm(), end.rate.norm()), "rest at goal", i, last);
-            for (unsigned int k = 0; k <= last; ++k)
-                bounds.offer(excursion(trajectory.at(k, i).position, lower_, upper_), "bounds", i, k);
-            // Between the points: under zoh a coordinate is r + v t + 1/2 T t^2, whose extreme inside the
-            // step is at its vertex t = -v / T; under euler it is linear, so the points (and the
-            // propagated ends, above) hold the extremes.
-            for (unsigned int k = 0; k < last && !euler; ++k)
-            {
-                const SpacecraftSample &a = trajectory.at(k, i), &b = trajectory.at(k + 1, i);
-                for (int c = 0; c < 3; ++c)
-                {
-                    if (a.force(c) == 0.0)
-                        continue;
-                    const double s = -a.velocity(c) / (a.force(c) * dt);
-                    if (!(s > 0.0 && s < 1.0))
-                        continue;
-                    Eigen::Vector3d r;
-                    Eigen::Quaterniond q;
-                    model.between(inertia, a, b, dt, s, r, q);
-                    bounds.offer(excursion(r, lower_, upper_), "bounds", i, k);
-                }
-            }
+            bounds.offer(boundsExcursion(trajectory, i), "bounds", i, last);
         }
         result.maxDynamicsResidual = dynamics.value;
         result.worstResidual = dynamics.what;

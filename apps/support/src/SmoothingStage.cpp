@@ -1,6 +1,7 @@
 #include "SmoothingStage.h"
 
 #include "ompl_formation/smoothing/IpoptSmoother.h"
+#include "ompl_formation/smoothing/ScpSmoother.h"
 #include "ompl_formation/smoothing/SlpSmoother.h"
 #include "ompl_formation/smoothing/TimeParameterization.h"
 #include "ompl_formation/smoothing/TrajectoryVerifier.h"
@@ -39,8 +40,9 @@ namespace ompl_formation::apps
         if (!decomposition_.empty() && decomposition_ != "joint" && decomposition_ != "spacecraft")
             throw std::invalid_argument("--decomposition expects joint or spacecraft, got '" +
                                         decomposition_ + "'");
-        if (smoother_ != "ipopt" && smoother_ != "slp" && smoother_ != "none")
-            throw std::invalid_argument("--smoother expects ipopt, slp or none, got '" + smoother_ + "'");
+        if (smoother_ != "ipopt" && smoother_ != "slp" && smoother_ != "scp" && smoother_ != "none")
+            throw std::invalid_argument("--smoother expects ipopt, slp, scp or none, got '" + smoother_ +
+                                        "'");
         if (cost == "l1")
             cost_ = CostType::L1;
         else if (cost == "quadratic")
@@ -92,6 +94,8 @@ namespace ompl_formation::apps
             std::unique_ptr<Smoother> smoother;
             if (smoother_ == "slp")
                 smoother = std::make_unique<SlpSmoother>(setup);
+            else if (smoother_ == "scp")
+                smoother = std::make_unique<ScpSmoother>(setup);
             else
             {
                 auto ipopt = std::make_unique<IpoptSmoother>(setup);

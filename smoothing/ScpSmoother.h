@@ -1,0 +1,107 @@
+#ifndef OMPL_FORMATION_SMOOTHING_SCP_SMOOTHER_
+#define OMPL_FORMATION_SMOOTHING_SCP_SMOOTHER_
+
+#include "ompl_formation/smoothing/Smoother.h"
+
+namespace ompl_formation
+{
+    /** \brief Sequential convex programming with one convex program per spacecraft, all spacecraft
+        updated at once (issue 15; the seed's SLP of section 2.2.2 generalized, decoupled as in Morgan,
+        Chung & Hadaegh, JGCD 2014): its work grows about linearly in the number of spacecraft and of
+        steps. For the `zoh` dynamics model only.
+
+        One iteration, about the current trajectory (the motion of its inputs):
+        - Per spacecraft, a QP (L1 cost: an LP) over its own motion, the others held: translation
+          exact, rotation linearized (private ScpSubproblem), in a trust region per spacecraft.
+        - Collisions: per pair and step, the half-space eta . (r_i - r_j) >= R (R the safe radius,
+          eta the unit vector between the pair at its closest approach in the step) on the three
+          control points of the step's parabola (r(k), r(k) + v(k) dt / 2, r(k+1)); the parabola lies
+          in their hull, so every instant of the step keeps the pair R apart. The row is split at the
+          pair's middle: each spacecraft keeps its own side, so any mix of moved and unmoved
+          spacecraft stays collision-free and all can move at once. Where the current trajectory does
+          not meet a row (a middle control point inside R), the row asks only not to get worse.
+        - Pointing and other constraints: linearized at the points (safe limit, >= 0, or not worse
+          where negative); a row of two spacecraft is split into two halves, each a spacecraft's own.
+        - Only rows that can become active inside the trust regions are written (screening).
+        - The QPs are solved on getThreads() threads (InteriorPointQp), each spacecraft's inputs
+          propagated under the held-input dynamics and steered to rest at its goal.
+        - A spacecraft's move is kept if its cost fell and every constraint it takes part in is proven
+          over the whole continuous motion (TrajectoryVerifier::certifiedMargins(), the workspace
+          exactly); otherwise it is undone and its trust region halved. A kept move that used its
+          trust region doubles it.
+        It stops when no spacecraft's program predicts a relative improvement above getTolerance(),
+        every trust region is below getMinTrustRegion() times its initial value, or at the iteration
+        or time limit. */
+    class ScpSmoother : public Smoother
+    {
+      public:
+        /** \brief Smoother for the problem of \a setup. */
+        explicit ScpSmoother(const FormationSetup &setup);
+
+        std::string getName() const override { return "scp"; }
+
+        /** \brief Iteration limit; default 300. */
+        void setMaxIterations(int iterations);
+        /** \brief See setMaxIterations(). */
+        int getMaxIterations() const { return maxIterations_; }
+
+        /** \brief Initial position trust region per axis, length units; default 1. */
+        void setTrustRegion(double epsilon);
+        /** \brief See setTrustRegion(). */
+        double getTrustRegion() const { return trustRegion_; }
+
+        /** \brief Initial attitude trust region per axis of the rotation vector, rad; default 0.1. */
+        void setAttitudeTrustRegion(double epsilon);
+        /** \brief See setAttitudeTrustRegion(). */
+        double getAttitudeTrustRegion() const { return attitudeTrustRegion_; }
+
+        /** \brief A spacecraft whose trust regions fall below this fraction of their initial values
+            stops moving; default 1e-3. */
+        void setMinTrustRegion(double fraction);
+        /** \brief See setMinTrustRegion(). */
+        double getMinTrustRegion() const { return minTrustRegion_; }
+
+        /** \brief Relative improvement of the cost predicted by a spacecraft's program below which
+            that spacecraft has converged; default 1e-5. */
+        void setTolerance(double tolerance);
+        /** \brief See setTolerance(). */
+        double getTolerance() const { return tolerance_; }
+
+        /** \brief Wall-clock limit, s; default 120. */
+        void setTimeLimit(double seconds);
+        /** \brief See setTimeLimit(). */
+        double getTimeLimit() const { return timeLimit_; }
+
+        /** \brief Threads solving the spacecraft's programs (0: every core); default 0. */
+        void setThreads(unsigned int threads) { threads_ = threads; }
+        /** \brief See setThreads(). */
+        unsigned int getThreads() const { return threads_; }
+
+        /** \brief Per spacecraft (the only decomposition). */
+        Decomposition decompositionFor(unsigned int,
+                                       Scenario::Dynamics = Scenario::Dynamics::Zoh) const override
+        {
+            return Decomposition::PerSpacecraft;
+        }
+
+        /** \brief Convex programs solved by the last smooth(). */
+        unsigned int getQpCount() const { return qpCount_; }
+        /** \brief Those of them the solver did not solve (the spacecraft then did not move). */
+        unsigned int getQpFailures() const { return qpFailures_; }
+
+      protected:
+        Candidate optimize(const Trajectory &initial) override;
+
+      private:
+        int maxIterations_{300};
+        double trustRegion_{1.0};
+        double attitudeTrustRegion_{0.1};
+        double minTrustRegion_{1e-3};
+        double tolerance_{1e-5};
+        double timeLimit_{120.0};
+        unsigned int threads_{0};
+        unsigned int qpCount_{0}, qpFailures_{0};
+    };
+}  // namespace ompl_formation
+
+#endif
