@@ -29,8 +29,8 @@ namespace ompl_formation
           over the whole continuous motion (TrajectoryVerifier::certifiedMargins(), the workspace
           exactly); otherwise it is undone and its trust region halved. A kept move that used its
           trust region doubles it.
-        It stops when no spacecraft's program predicts a relative improvement above getTolerance(),
-        every trust region is below getMinTrustRegion() times its initial value, or at the iteration
+        It stops when an iteration undid no move and improved (or predicted to improve) the cost by
+        less than getTolerance() (relative), every trust region is below getMinTrustRegion() times its initial value, or at the iteration
         or time limit. */
     class ScpSmoother : public Smoother
     {
@@ -45,12 +45,14 @@ namespace ompl_formation
         /** \brief See setMaxIterations(). */
         int getMaxIterations() const { return maxIterations_; }
 
-        /** \brief Initial position trust region per axis, length units; default 1. */
+        /** \brief Initial position trust region per axis, length units; default 4 (translation is
+            exact in the programs, so the region mainly bounds the screening and the linearized
+            relative pointing; measured in docs/smoothing.md). */
         void setTrustRegion(double epsilon);
         /** \brief See setTrustRegion(). */
         double getTrustRegion() const { return trustRegion_; }
 
-        /** \brief Initial attitude trust region per axis of the rotation vector, rad; default 0.1. */
+        /** \brief Initial attitude trust region per axis of the rotation vector, rad; default 0.3. */
         void setAttitudeTrustRegion(double epsilon);
         /** \brief See setAttitudeTrustRegion(). */
         double getAttitudeTrustRegion() const { return attitudeTrustRegion_; }
@@ -61,8 +63,9 @@ namespace ompl_formation
         /** \brief See setMinTrustRegion(). */
         double getMinTrustRegion() const { return minTrustRegion_; }
 
-        /** \brief Relative improvement of the cost predicted by a spacecraft's program below which
-            that spacecraft has converged; default 1e-5. */
+        /** \brief Convergence tolerance: it stops after an iteration that undid no move and in which
+            either no spacecraft's program predicted an improvement above this fraction of the mean
+            spacecraft cost or the total cost fell by less than this fraction; default 1e-4. */
         void setTolerance(double tolerance);
         /** \brief See setTolerance(). */
         double getTolerance() const { return tolerance_; }
@@ -94,10 +97,10 @@ namespace ompl_formation
 
       private:
         int maxIterations_{300};
-        double trustRegion_{1.0};
-        double attitudeTrustRegion_{0.1};
+        double trustRegion_{4.0};
+        double attitudeTrustRegion_{0.3};
         double minTrustRegion_{1e-3};
-        double tolerance_{1e-5};
+        double tolerance_{1e-4};
         double timeLimit_{120.0};
         unsigned int threads_{0};
         unsigned int qpCount_{0}, qpFailures_{0};

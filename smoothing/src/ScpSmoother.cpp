@@ -200,9 +200,9 @@ namespace ompl_formation
         std::vector<InteriorPointQp> solvers(n);
         for (InteriorPointQp &solver : solvers)
         {
-            // The programs are proposals, certified after propagation: 1e-7 is ample.
+            // The programs are proposals, certified after propagation: 1e-6 is ample.
             InteriorPointQp::Settings settings = solver.getSettings();
-            settings.tolerance = 1e-7;
+            settings.tolerance = 1e-6;
             solver.setSettings(settings);
         }
         const unsigned int threads = threads_ == 0 ? defaultThreadCount() : threads_;
@@ -434,7 +434,7 @@ namespace ompl_formation
                     if (use[i] > 0.9 && !recentlyRejected[i])
                     {
                         epsR[i] = std::min(2.0 * epsR[i], 64.0 * trustRegion_);
-                        epsQ[i] = std::min(2.0 * epsQ[i], 8.0 * attitudeTrustRegion_);
+                        epsQ[i] = std::min(2.0 * epsQ[i], 4.0 * attitudeTrustRegion_);
                     }
                 }
                 else if (rejected[i])
