@@ -191,6 +191,33 @@ namespace ompl_formation
         return value;
     }
 
+    long long YamlReader::integer(const std::string &key, long long lo, long long hi,
+                                  const std::string &expected) const
+    {
+        const YAML::Node n = get(key);
+        long long value = 0;
+        if (!n.IsScalar() || !YAML::convert<long long>::decode(n, value) || value < lo || value > hi)
+            fail(key, "expected " + expected);
+        return value;
+    }
+
+    double YamlReader::number(const std::string &key, double fallback, double lo, double hi,
+                              const std::string &expected) const
+    {
+        return has(key) ? number(key, lo, hi, expected) : fallback;
+    }
+
+    long long YamlReader::integer(const std::string &key, long long fallback, long long lo, long long hi,
+                                  const std::string &expected) const
+    {
+        return has(key) ? integer(key, lo, hi, expected) : fallback;
+    }
+
+    std::string YamlReader::text(const std::string &key, const std::string &fallback) const
+    {
+        return has(key) ? text(key) : fallback;
+    }
+
     Eigen::VectorXd YamlReader::vector(const std::string &key, int n) const
     {
         const YAML::Node v = get(key);

@@ -69,6 +69,20 @@ namespace ompl_formation
         double number(const std::string &key, double lo, double hi, const std::string &expected) const;
         /** \brief A non-negative integer at \a key (required). */
         unsigned long count(const std::string &key) const;
+        /** \brief An integer at \a key (required), checked to be in [lo, hi]; \a expected says what is
+            accepted in the message (e.g. "an integer in [2, 10000]"). */
+        long long integer(const std::string &key, long long lo, long long hi,
+                          const std::string &expected) const;
+
+        /** \brief Optional fields: the value at \a key read as by the required readers above, or
+            \a fallback when the key is absent or null. */
+        double number(const std::string &key, double fallback, double lo, double hi,
+                      const std::string &expected) const;
+        /** \brief See number(key, fallback, lo, hi, expected). */
+        long long integer(const std::string &key, long long fallback, long long lo, long long hi,
+                          const std::string &expected) const;
+        /** \brief See number(key, fallback, lo, hi, expected). */
+        std::string text(const std::string &key, const std::string &fallback) const;
         /** \brief A list of \a n numbers at \a key (required). */
         Eigen::VectorXd vector(const std::string &key, int n) const;
         /** \brief A non-zero 3-vector at \a key (required). */

@@ -31,34 +31,11 @@ namespace ompl_formation
             // Largest nodes per phase and check sub-samples per interval (docs/ocp.md).
             constexpr long long maxNodes = 10000, maxSubsamples = 1000;
 
-            // Optional fields on top of YamlReader (which reads the required ones).
-            double number(const YamlReader &r, const std::string &key, double fallback, double lo, double hi,
-                          const std::string &expected)
-            {
-                return r.has(key) ? r.number(key, lo, hi, expected) : fallback;
-            }
-
-            long long integer(const YamlReader &r, const std::string &key, long long fallback, long long lo,
-                              long long hi, const std::string &expected)
-            {
-                if (!r.has(key))
-                    return fallback;
-                const YAML::Node n = r.node()[key];
-                long long v = 0;
-                if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v) || v < lo || v > hi)
-                    r.fail(key, "expected " + expected);
-                return v;
-            }
-
-            int integer(const YamlReader &r, const std::string &key, int fallback, int lo)
+            // An optional integer of at least \a lo (at most 1e8: counts that size the problem).
+            int atLeast(const YamlReader &r, const std::string &key, int fallback, int lo)
             {
                 return static_cast<int>(
-                    integer(r, key, fallback, lo, 100000000LL, "an integer >= " + std::to_string(lo)));
-            }
-
-            std::string text(const YamlReader &r, const std::string &key, const std::string &fallback)
-            {
-                return r.has(key) ? r.text(key) : fallback;
+                    r.integer(key, fallback, lo, 100000000LL, "an integer >= " + std::to_string(lo)));
             }
 
             Eigen::Vector2d point(const YamlReader &r, const std::string &key)
@@ -165,16 +142,16 @@ namespace ompl_formation
                         e.allowOnly({"software", "cost", "time_s", "calls"});
                         s.seedResults.push_back({e.text("software"), e.number("cost", 0.0, inf, ">= 0"),
                                                  e.number("time_s", 0.0, inf, ">= 0"),
-                                                 integer(e, "calls", 0, 0)});
+                                                 atLeast(e, "calls", 0, 0)});
                     }
 
                 // Vehicle: planar double integrator with speed and input bounds (Eqs. A.2-A.5).
                 const YamlReader vehicle = r.child("vehicle");
                 vehicle.allowOnly({"speed_min", "speed_max", "input_max"});
-                const double speedMin = number(vehicle, "speed_min", 0.0, 0.0, inf, ">= 0");
+                const double speedMin = vehicle.number("speed_min", 0.0, 0.0, inf, ">= 0");
                 const double speedMax =
-                    number(vehicle, "speed_max", inf, std::max(speedMin, tiny), inf, "> 0 and >= speed_min");
-                const double inputMax = number(vehicle, "input_max", inf, tiny, inf, "> 0");
+                    vehicle.number("speed_max", inf, std::max(speedMin, tiny), inf, "> 0 and >= speed_min");
+                const double inputMax = vehicle.number("input_max", inf, tiny, inf, "> 0");
                 s.speedMax = speedMax;
                 const auto dynamics = std::make_shared<DoubleIntegrator>(2);
 
@@ -213,8 +190,8 @@ namespace ompl_formation
                         {"name", "nodes", "weight", "duration", "inside_circle", "inside_polygon", "guess"});
                     // Bounded: the guess and the NLP grow with the nodes (a fuzzed 1e8 ran for minutes).
                     Phase phase(
-                        text(pn, "name", "phase " + std::to_string(k + 1)), dynamics,
-                        static_cast<int>(integer(pn, "nodes", 20, 2, maxNodes, "an integer in [2, 10000]")));
+                        pn.text("name", "phase " + std::to_string(k + 1)), dynamics,
+                        static_cast<int>(pn.integer("nodes", 20, 2, maxNodes, "an integer in [2, 10000]")));
                     if (speedMin > 0.0 || speedMax < inf)  // squared norms: smooth (Eq. 4.41)
                         phase.addPathConstraint(std::make_shared<SquaredDistanceFunction>(velocityIndices),
                                                 speedMin * speedMin, speedMax * speedMax, "speed");
@@ -225,15 +202,15 @@ namespace ompl_formation
                         phase.addPathConstraint(squaredDistance(positionIndices, obstacles[i].first),
                                                 obstacles[i].second * obstacles[i].second, inf,
                                                 "obstacle " + std::to_string(i + 1));
-                    const double weight = number(pn, "weight", 1.0, tiny, inf, "> 0");
+                    const double weight = pn.number("weight", 1.0, tiny, inf, "> 0");
                     phase.setRunningCost(LinearFunction::constant(6, weight));  // Eq. 4.57, W^k constant
 
                     if (pn.has("duration"))
                     {
                         const YamlReader d = pn.child("duration");
                         d.allowOnly({"min", "max"});
-                        const double lo = number(d, "min", 0.0, 0.0, inf, ">= 0");
-                        phase.setDurationBounds(lo, number(d, "max", inf, lo, inf, ">= min"));
+                        const double lo = d.number("min", 0.0, 0.0, inf, ">= 0");
+                        phase.setDurationBounds(lo, d.number("max", inf, lo, inf, ">= min"));
                     }
                     if (pn.has("inside_circle"))  // sensing area, Eq. 4.52
                     {
@@ -267,7 +244,7 @@ namespace ompl_formation
                     const double cruise = speedMax < inf ? 0.5 * (speedMin + speedMax) : 1.0;
                     const double fallback = std::max(length / cruise, phase.durationLower());
                     const double duration =
-                        number(g, "duration", fallback > 0.0 ? fallback : 1.0, tiny, inf, "> 0");
+                        g.number("duration", fallback > 0.0 ? fallback : 1.0, tiny, inf, "> 0");
                     phase.setGuess(PhaseGuess::fromPath(waypoints, duration));
                     for (const auto &constraint : phase.pathConstraints())
                         constraintNames.insert(constraint.name);
@@ -303,24 +280,24 @@ namespace ompl_formation
                         const YamlReader m = so.child("multi_start");
                         m.allowOnly({"starts", "seed", "position_sigma", "duration_sigma"});
                         OcpSolver::MultiStart &ms = o.multiStart;
-                        ms.starts = integer(m, "starts", ms.starts, 1);
+                        ms.starts = atLeast(m, "starts", ms.starts, 1);
                         ms.seed = static_cast<std::uint64_t>(
-                            integer(m, "seed", static_cast<long long>(ms.seed), 0,
-                                    std::numeric_limits<long long>::max(), "an integer >= 0"));
-                        ms.positionSigma = number(m, "position_sigma", ms.positionSigma, 0.0, inf, ">= 0");
-                        ms.durationSigma = number(m, "duration_sigma", ms.durationSigma, 0.0, inf, ">= 0");
+                            m.integer("seed", static_cast<long long>(ms.seed), 0,
+                                      std::numeric_limits<long long>::max(), "an integer >= 0"));
+                        ms.positionSigma = m.number("position_sigma", ms.positionSigma, 0.0, inf, ">= 0");
+                        ms.durationSigma = m.number("duration_sigma", ms.durationSigma, 0.0, inf, ">= 0");
                     }
-                    o.tolerance = number(so, "tolerance", o.tolerance, tiny, 1.0, "in (0, 1]");
-                    o.maxIterations = integer(so, "max_iterations", o.maxIterations, 1);
-                    o.checkSubsamples = static_cast<int>(integer(so, "check_subsamples", o.checkSubsamples, 1,
-                                                                 maxSubsamples, "an integer in [1, 1000]"));
-                    o.checkTolerance = number(so, "check_tolerance", o.checkTolerance, 0.0, inf, ">= 0");
-                    o.maxRefinements = integer(so, "max_refinements", o.maxRefinements, 0);
-                    o.bisectionRounds = integer(so, "bisection_rounds", o.bisectionRounds, 0);
-                    o.backOffFactor = number(so, "back_off_factor", o.backOffFactor, 0.0, inf, ">= 0");
+                    o.tolerance = so.number("tolerance", o.tolerance, tiny, 1.0, "in (0, 1]");
+                    o.maxIterations = atLeast(so, "max_iterations", o.maxIterations, 1);
+                    o.checkSubsamples = static_cast<int>(so.integer(
+                        "check_subsamples", o.checkSubsamples, 1, maxSubsamples, "an integer in [1, 1000]"));
+                    o.checkTolerance = so.number("check_tolerance", o.checkTolerance, 0.0, inf, ">= 0");
+                    o.maxRefinements = atLeast(so, "max_refinements", o.maxRefinements, 0);
+                    o.bisectionRounds = atLeast(so, "bisection_rounds", o.bisectionRounds, 0);
+                    o.backOffFactor = so.number("back_off_factor", o.backOffFactor, 0.0, inf, ">= 0");
                     o.backOffTolerances =
-                        number(so, "back_off_tolerances", o.backOffTolerances, 0.0, inf, ">= 0");
-                    o.muStrategy = text(so, "mu_strategy", o.muStrategy);
+                        so.number("back_off_tolerances", o.backOffTolerances, 0.0, inf, ">= 0");
+                    o.muStrategy = so.text("mu_strategy", o.muStrategy);
                     if (so.has("initial_margin"))
                     {
                         const YamlReader m = so.child("initial_margin");
@@ -352,7 +329,7 @@ namespace ompl_formation
                     if (o.muStrategy != "monotone" && o.muStrategy != "adaptive")
                         so.fail("mu_strategy",
                                 "expected 'monotone' or 'adaptive', got '" + o.muStrategy + "'");
-                    const std::string hessian = text(so, "hessian", "exact");
+                    const std::string hessian = so.text("hessian", "exact");
                     if (hessian != "exact" && hessian != "limited-memory")
                         so.fail("hessian", "expected 'exact' or 'limited-memory', got '" + hessian + "'");
                     o.limitedMemoryHessian = hessian == "limited-memory";
