@@ -2,6 +2,8 @@
 #include "benchmark/BenchmarkConfig.h"
 #include "ompl_formation/common/ScenarioError.h"
 
+#include "../common/ScenarioErrorOf.h"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -12,18 +14,11 @@ using ompl_formation::apps::BenchmarkConfig;
 
 namespace
 {
-    /** The message of the error that parsing \a text as "dir/x.cfg" raises ("" if none). */
+    /** The message of the error that parsing \a text as "dir/x.cfg" raises. */
     std::string errorOf(const std::string &text)
     {
-        try
-        {
-            BenchmarkConfig::parse(text, "dir/x.cfg");
-        }
-        catch (const ScenarioError &e)
-        {
-            return e.what();
-        }
-        return "";
+        return ompl_formation::test::scenarioErrorOf([&] { BenchmarkConfig::parse(text, "dir/x.cfg"); },
+                                                     text);
     }
 
     const std::string head = "[problem]\nscenario = s.yaml\n[planner]\nconnectorrrt=\n";

@@ -2,6 +2,8 @@
 // line (issue 18).
 #include "ompl_formation/ocp/OcpScenarioLoader.h"
 
+#include "../common/ScenarioErrorOf.h"
+
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -28,16 +30,7 @@ phases:
 
     std::string errorOf(const std::string &text)
     {
-        try
-        {
-            OcpScenarioLoader::parse(text, "dir/p.yaml");
-        }
-        catch (const ScenarioError &e)
-        {
-            return e.what();
-        }
-        FAIL("no ScenarioError for:\n" << text);
-        return "";
+        return test::scenarioErrorOf([&] { OcpScenarioLoader::parse(text, "dir/p.yaml"); }, text);
     }
 }  // namespace
 

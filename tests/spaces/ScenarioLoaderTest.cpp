@@ -4,6 +4,8 @@
 #include "ompl_formation/spaces/PlaneSetup.h"
 #include "ompl_formation/spaces/ScenarioLoader.h"
 
+#include "../common/ScenarioErrorOf.h"
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -54,16 +56,7 @@ constraints:
     /** The message of the ScenarioError that parsing \a text throws. */
     std::string errorOf(const std::string &text)
     {
-        try
-        {
-            ScenarioLoader::parse(text, "bad.yaml");
-        }
-        catch (const ScenarioError &e)
-        {
-            return e.what();
-        }
-        FAIL("no ScenarioError for:\n" << text);
-        return "";
+        return test::scenarioErrorOf([&] { ScenarioLoader::parse(text, "bad.yaml"); }, text);
     }
 }  // namespace
 
@@ -192,15 +185,7 @@ ellipses:
     {
         std::string s = plane;
         s.replace(s.find(what), what.size(), with);
-        try
-        {
-            ScenarioLoader::parsePlane(s, "p.yaml");
-        }
-        catch (const ScenarioError &e)
-        {
-            return std::string(e.what());
-        }
-        return std::string("no error");
+        return test::scenarioErrorOf([&] { ScenarioLoader::parsePlane(s, "p.yaml"); }, s);
     };
     CHECK_THAT(bad("axes: [0.2, 0.1]", "axes: [0.2, -0.1]"),
                Contains("p.yaml:9: field 'ellipses[0].axes': expected positive semi-axes"));
