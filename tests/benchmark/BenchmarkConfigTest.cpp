@@ -150,7 +150,7 @@ TEST_CASE("limits and places a config cannot have")
     CHECK_THAT(
         errorOf(head + "[benchmark]\ntime_limit = 1e10\n"),
         Catch::StartsWith("dir/x.cfg:6: field 'benchmark.time_limit'") && Catch::Contains("at most 86400"));
-    CHECK(errorOf(head + "[benchmark]\ntime_limit = 86400\n").empty());
+    CHECK_NOTHROW(BenchmarkConfig::parse(head + "[benchmark]\ntime_limit = 86400\n", "dir/x.cfg"));
     CHECK_THAT(errorOf(head + "[benchmark]\noutput = x.log\n"),
                Catch::StartsWith("dir/x.cfg:6: field 'benchmark.output'") && Catch::Contains("directory"));
     CHECK_THAT(errorOf(head + "problem.sampler = magic\n"),
