@@ -171,129 +171,116 @@ namespace
         campaign.save(file.stream(), static_cast<std::uint_fast32_t>(seed));
         file.commit();
     }
-}  // namespace
-
-int main(int argc, char **argv)
-{
-    apps::CampaignRanks ranks(argc, argv);
-    Options o;
-    if (const int code = parse(argc, argv, o); code >= 0)
-        return code;
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    const std::string who =
-        ranks.size() > 1 ? "rank " + std::to_string(ranks.rank()) + "/" + std::to_string(ranks.size()) + ": "
-                         : "";
-    apps::ProgressLog log(o.quiet || (ranks.rank() != 0 && ranks.size() > 1));
-
-    apps::BenchmarkConfig config;
-    std::optional<ProblemFile> file;
-    std::unique_ptr<ConstrainedSetup> setup;
-    int numSpacecraft = 0;
-    std::vector<std::map<std::string, std::string>> params;
-    try
+    /** The program (exit codes above); errors that leave it are mapped by CommandLine::run(). */
+    int run(int argc, char **argv)
     {
-        config = apps::BenchmarkConfig::load(o.config);
-        file = ProblemFile::load(config.scenario);
-        setup = file->makeSetup();
-        numSpacecraft = file->formation() ? static_cast<int>(file->formation()->spacecraft.size()) : 0;
-        std::map<std::string, int> names;
-        for (const auto &instance : config.planners)
+        apps::CampaignRanks ranks(argc, argv);
+        Options o;
+        if (const int code = parse(argc, argv, o); code >= 0)
+            return code;
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        const std::string who = ranks.size() > 1 ? "rank " + std::to_string(ranks.rank()) + "/" +
+                                                       std::to_string(ranks.size()) + ": "
+                                                 : "";
+        apps::ProgressLog log(o.quiet || (ranks.rank() != 0 && ranks.size() > 1));
+
+        apps::BenchmarkConfig config;
+        std::optional<ProblemFile> file;
+        std::unique_ptr<ConstrainedSetup> setup;
+        int numSpacecraft = 0;
+        std::vector<std::map<std::string, std::string>> params;
+        try
         {
-            checkParams(config, instance, setup->getSpaceInformation());
-            const auto probe =
-                PlannerRegistry::standard().allocate(instance.type, setup->getSpaceInformation());
-            // Runs are kept per log name: two instances under one name would be merged.
-            const std::string name = logName(instance, probe);
-            if (const auto [it, fresh] = names.emplace(name, instance.line); !fresh)
-                throw ScenarioError(config.file, instance.line, "planner." + instance.name,
-                                    "a second planner named '" + name + "' in the log (the first on line " +
-                                        std::to_string(it->second) + "); give it another with '" +
-                                        instance.name + ".name = NAME'");
-            // The scenario's range and step fill in what the config leaves out, as in formation-plan.
-            auto effective = instance.params;
-            const auto defaults = file->plannerDefaults(probe->params());
-            effective.insert(defaults.begin(), defaults.end());
-            params.push_back(std::move(effective));
-            // The log's setup description names a planner of the config, not SimpleSetup's default.
-            if (!setup->getPlanner())
-                setup->setPlanner(probe);
+            config = apps::BenchmarkConfig::load(o.config);
+            file = ProblemFile::load(config.scenario);
+            setup = file->makeSetup();
+            numSpacecraft = file->formation() ? static_cast<int>(file->formation()->spacecraft.size()) : 0;
+            std::map<std::string, int> names;
+            for (const auto &instance : config.planners)
+            {
+                checkParams(config, instance, setup->getSpaceInformation());
+                const auto probe =
+                    PlannerRegistry::standard().allocate(instance.type, setup->getSpaceInformation());
+                // Runs are kept per log name: two instances under one name would be merged.
+                const std::string name = logName(instance, probe);
+                if (const auto [it, fresh] = names.emplace(name, instance.line); !fresh)
+                    throw ScenarioError(config.file, instance.line, "planner." + instance.name,
+                                        "a second planner named '" + name +
+                                            "' in the log (the first on line " + std::to_string(it->second) +
+                                            "); give it another with '" + instance.name + ".name = NAME'");
+                // The scenario's range and step fill in what the config leaves out, as in formation-plan.
+                auto effective = instance.params;
+                const auto defaults = file->plannerDefaults(probe->params());
+                effective.insert(defaults.begin(), defaults.end());
+                params.push_back(std::move(effective));
+                // The log's setup description names a planner of the config, not SimpleSetup's default.
+                if (!setup->getPlanner())
+                    setup->setPlanner(probe);
+            }
+            setup->setup();
         }
-        setup->setup();
-    }
-    catch (const ScenarioError &e)
-    {
-        std::cerr << "formation-benchmark: " << e.what() << "\n";
-        return 2;
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "formation-benchmark: " << o.config << ": " << e.what() << "\n";
-        return 2;
-    }
-
-    std::string logPath = config.output;
-    if (!o.out.empty())
-        logPath = (fs::path(o.out) / fs::path(config.output).filename()).string();
-    logPath = ranks.logFor(logPath);
-    const std::string partial = logPath + ".partial";
-    try
-    {
-        checkOutput(config, logPath);
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "formation-benchmark: " << e.what() << "\n";
-        return 2;
-    }
-
-    // Path files are named after this rank's log: "<stem>[.rankR].<planner>...path".
-    apps::SolutionPathSaver paths(config.savePaths, fs::path(logPath).replace_extension("").string());
-
-    apps::CampaignBenchmark campaign(*setup, config.name);
-    campaign.addExperimentParameter("num_spacecraft", "INTEGER", std::to_string(numSpacecraft));
-    campaign.addExperimentParameter("num_constraints", "INTEGER",
-                                    std::to_string(setup->getModel()->numConstraints()));
-    campaign.addExperimentParameter("num_dimensions", "INTEGER",
-                                    std::to_string(setup->getStateSpace()->getDimension()));
-    campaign.addExperimentParameter("num_ranks", "INTEGER", std::to_string(ranks.size()));
-    // Planner parameters live in the planner configurations only, as OMPL's Benchmark writes them:
-    // experiment columns that differ between configs break Planner Arena's plots of merged logs.
-    const ob::OptimizationObjectivePtr defaultObjective =
-        setup->getProblemDefinition()->getOptimizationObjective();
-    // Without problem settings the space information is left exactly as set up.
-    const bool customSettings =
-        std::any_of(config.planners.begin(), config.planners.end(),
-                    [](const apps::PlannerInstance &p)
-                    { return p.sampler != "uniform" || p.objective != "length" || p.threshold; });
-
-    // Stock RRT-family planners publish no iteration count; their samples tell it.
-    const CountingStateSampler::Counts samples = CountingStateSampler::install(*setup);
-    unsigned long runSeed = 0;
-    const apps::PlannerInstance *current = nullptr;
-    campaign.setPreRunEvent([&](const ob::PlannerPtr &) { samples.reset(); });
-    campaign.setPostRunEvent(
-        [&](const ob::PlannerPtr &, ot::Benchmark::RunProperties &run)
+        catch (const ScenarioError &)
         {
-            run["seed INTEGER"] = std::to_string(runSeed);
-            run["rank INTEGER"] = std::to_string(ranks.rank());
-            if (run.count("iterations INTEGER") == 0)
-                if (const auto iterations = CountingStateSampler::iterationsOf(current->type, samples))
-                    run["iterations INTEGER"] = std::to_string(*iterations);
-        });
+            throw;
+        }
+        catch (const std::exception &e)
+        {
+            throw std::invalid_argument(o.config + ": " + e.what());  // a planner the config cannot set up
+        }
 
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
-    const ot::Benchmark::Request request(config.timeLimit, config.memLimit, 1, 0.05, false, false, false);
-    unsigned int mine = 0;
-    for (unsigned int i = 0; i < config.runCount; ++i)
-        mine += ranks.owns(i) ? 1 : 0;
-    const std::size_t total = static_cast<std::size_t>(mine) * config.planners.size();
-    log(who + "benchmark '" + config.name + "' on " + setup->getProblemName() + ": " +
-        std::to_string(config.planners.size()) + " planners x " + std::to_string(mine) + " of " +
-        std::to_string(config.runCount) + " runs, time limit " + JsonWriter::number(config.timeLimit) +
-        " s -> " + logPath);
-    try
-    {
+        std::string logPath = config.output;
+        if (!o.out.empty())
+            logPath = (fs::path(o.out) / fs::path(config.output).filename()).string();
+        logPath = ranks.logFor(logPath);
+        const std::string partial = logPath + ".partial";
+        checkOutput(config, logPath);
+
+        // Path files are named after this rank's log: "<stem>[.rankR].<planner>...path".
+        apps::SolutionPathSaver paths(config.savePaths, fs::path(logPath).replace_extension("").string());
+
+        apps::CampaignBenchmark campaign(*setup, config.name);
+        campaign.addExperimentParameter("num_spacecraft", "INTEGER", std::to_string(numSpacecraft));
+        campaign.addExperimentParameter("num_constraints", "INTEGER",
+                                        std::to_string(setup->getModel()->numConstraints()));
+        campaign.addExperimentParameter("num_dimensions", "INTEGER",
+                                        std::to_string(setup->getStateSpace()->getDimension()));
+        campaign.addExperimentParameter("num_ranks", "INTEGER", std::to_string(ranks.size()));
+        // Planner parameters live in the planner configurations only, as OMPL's Benchmark writes them:
+        // experiment columns that differ between configs break Planner Arena's plots of merged logs.
+        const ob::OptimizationObjectivePtr defaultObjective =
+            setup->getProblemDefinition()->getOptimizationObjective();
+        // Without problem settings the space information is left exactly as set up.
+        const bool customSettings =
+            std::any_of(config.planners.begin(), config.planners.end(),
+                        [](const apps::PlannerInstance &p)
+                        { return p.sampler != "uniform" || p.objective != "length" || p.threshold; });
+
+        // Stock RRT-family planners publish no iteration count; their samples tell it.
+        const CountingStateSampler::Counts samples = CountingStateSampler::install(*setup);
+        unsigned long runSeed = 0;
+        const apps::PlannerInstance *current = nullptr;
+        campaign.setPreRunEvent([&](const ob::PlannerPtr &) { samples.reset(); });
+        campaign.setPostRunEvent(
+            [&](const ob::PlannerPtr &, ot::Benchmark::RunProperties &properties)
+            {
+                properties["seed INTEGER"] = std::to_string(runSeed);
+                properties["rank INTEGER"] = std::to_string(ranks.rank());
+                if (properties.count("iterations INTEGER") == 0)
+                    if (const auto iterations = CountingStateSampler::iterationsOf(current->type, samples))
+                        properties["iterations INTEGER"] = std::to_string(*iterations);
+            });
+
+        std::signal(SIGINT, onSignal);
+        std::signal(SIGTERM, onSignal);
+        const ot::Benchmark::Request request(config.timeLimit, config.memLimit, 1, 0.05, false, false, false);
+        unsigned int mine = 0;
+        for (unsigned int i = 0; i < config.runCount; ++i)
+            mine += ranks.owns(i) ? 1 : 0;
+        const std::size_t total = static_cast<std::size_t>(mine) * config.planners.size();
+        log(who + "benchmark '" + config.name + "' on " + setup->getProblemName() + ": " +
+            std::to_string(config.planners.size()) + " planners x " + std::to_string(mine) + " of " +
+            std::to_string(config.runCount) + " runs, time limit " + JsonWriter::number(config.timeLimit) +
+            " s -> " + logPath);
         for (unsigned int i = 0; i < config.runCount && interrupted == 0; ++i)
         {
             if (!ranks.owns(i))
@@ -312,53 +299,45 @@ int main(int argc, char **argv)
                 const auto planner = PlannerRegistry::standard().allocate(
                     current->type, setup->getSpaceInformation(), params[k]);
                 planner->setName(logName(*current, planner));
-                const auto &run = campaign.runOnce(planner, request);
+                const auto &outcome = campaign.runOnce(planner, request);
                 // The problem definition still holds this run's solution until the next run clears it.
                 const std::string pathFile = paths.save(planner, runSeed);
                 checkpoint(campaign, partial, config.seed);
                 std::ostringstream s;
                 s << who << "run " << campaign.numRuns() << "/" << total << " " << planner->getName()
                   << " seed " << runSeed << ": "
-                  << (run.at("solved BOOLEAN") != "1" ? "not solved"
-                      : run.count("approximate solution BOOLEAN") != 0 &&
-                              run.at("approximate solution BOOLEAN") == "1"
+                  << (outcome.at("solved BOOLEAN") != "1" ? "not solved"
+                      : outcome.count("approximate solution BOOLEAN") != 0 &&
+                              outcome.at("approximate solution BOOLEAN") == "1"
                           ? "approximate solution"
                           : "solved")
-                  << " in " << run.at("time REAL") << " s";
-                if (const auto it = run.find("iterations INTEGER"); it != run.end())
+                  << " in " << outcome.at("time REAL") << " s";
+                if (const auto it = outcome.find("iterations INTEGER"); it != outcome.end())
                     s << ", " << it->second << " iterations";
                 if (!pathFile.empty())
                     s << ", path -> " << pathFile;
                 log(s.str());
             }
         }
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "formation-benchmark: " << e.what() << "\n";
-        return 1;
-    }
-    if (interrupted != 0)
-    {
-        std::cerr << "formation-benchmark: " << who << "interrupted after " << campaign.numRuns() << " of "
-                  << total << " runs; finished runs are in " << (campaign.numRuns() > 0 ? partial : "(none)")
-                  << "\n";
-        return 130;
-    }
-    try
-    {
+        if (interrupted != 0)
+        {
+            std::cerr << "formation-benchmark: " << who << "interrupted after " << campaign.numRuns()
+                      << " of " << total << " runs; finished runs are in "
+                      << (campaign.numRuns() > 0 ? partial : "(none)") << "\n";
+            return 130;
+        }
         if (campaign.numRuns() == 0)
             checkpoint(campaign, partial, config.seed);
         fs::rename(partial, logPath);
+        log(who + "wrote " + logPath + " (" + std::to_string(campaign.numRuns()) + " runs" +
+            (config.savePaths == "none" ? std::string()
+                                        : ", " + std::to_string(paths.written()) + " path files written") +
+            ")");
+        return 0;
     }
-    catch (const std::exception &e)
-    {
-        std::cerr << "formation-benchmark: " << e.what() << "\n";
-        return 1;
-    }
-    log(who + "wrote " + logPath + " (" + std::to_string(campaign.numRuns()) + " runs" +
-        (config.savePaths == "none" ? std::string()
-                                    : ", " + std::to_string(paths.written()) + " path files written") +
-        ")");
-    return 0;
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    return apps::CommandLine::run("formation-benchmark", [&] { return run(argc, argv); });
 }

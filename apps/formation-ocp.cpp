@@ -3,19 +3,28 @@
 // per phase (CSV), trajectory.json and summary.json into DIR (default out/ocp/NAME). --starts and
 // --seed override the file's solver.multi_start.
 //
+// DIR is formation-plan's kind of result directory (OutputDirectory): locked and proved writable
+// before solving, so that a second run on it fails at once; the run's files are staged and appear
+// together, replacing the previous run's (summary.json lists them).
+//
 // Exit codes: 0 solved, 1 not solved (results are still written, with "solved": false) or the
-// results cannot be written, 2 bad command line or problem file (nothing written).
+// results cannot be written, 2 bad command line, problem file or result directory (nothing written).
 #include "ompl_formation/ocp/MinimumTimeBound.h"
 #include "ompl_formation/ocp/OcpResultWriter.h"
 #include "ompl_formation/ocp/OcpScenarioLoader.h"
 #include "ompl_formation/ocp/OcpSolver.h"
 
-#include "CommandLine.h"
+#include "support/CommandLine.h"
+#include "support/OutputDirectory.h"
 
 #include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
+#include <optional>
+#include <regex>
+#include <stdexcept>
 #include <string>
 
 namespace
@@ -49,20 +58,23 @@ namespace
         if (const int code = line.parse(argc, argv, visible, vm); code >= 0)
             return code;
         if (vm.count("starts") && (o.starts < 1 || o.starts > 100000))
-        {
-            std::cerr << "formation-ocp: --starts expects an integer in 1..100000, got " << o.starts << "\n";
-            return 2;
-        }
+            return line.usageError("--starts expects an integer in 1..100000, got " +
+                                   std::to_string(o.starts));
         if (vm.count("seed") && o.seed < 0)
-        {
-            std::cerr << "formation-ocp: --seed expects an integer >= 0, got " << o.seed << "\n";
-            return 2;
-        }
+            return line.usageError("--seed expects an integer >= 0, got " + std::to_string(o.seed));
         o.verbose = vm.count("verbose") != 0;
         return -1;
     }
 
-    /** The program: exit code 0 solved, 1 not solved or not written, 2 bad command line or file. */
+    /** Whether \a name is a file a run writes (OcpResultWriter): an earlier run's that this one does not
+        write are removed. */
+    bool isResult(const std::string &name)
+    {
+        static const std::regex phase("phase_[0-9]+\\.csv");
+        return name == "trajectory.json" || name == "summary.json" || std::regex_match(name, phase);
+    }
+
+    /** The program (exit codes above); errors that leave it are mapped by CommandLine::run(). */
     int run(int argc, char **argv)
     {
         using namespace ompl_formation::ocp;
@@ -74,18 +86,19 @@ namespace
         const long long starts = o.starts, seed = o.seed;
         const bool verbose = o.verbose;
 
-        OcpScenario scenario;
-        try
-        {
-            scenario = OcpScenarioLoader::load(file);
-        }
-        catch (const ompl_formation::ScenarioError &e)
-        {
-            std::cerr << "formation-ocp: " << e.what() << "\n";
-            return 2;
-        }
+        OcpScenario scenario = OcpScenarioLoader::load(file);
         if (out.empty())
             out = "out/ocp/" + scenario.name;
+        // Locked and proved writable before solving; the run's files are staged and appear together.
+        std::optional<ompl_formation::apps::OutputDirectory> directory;
+        try
+        {
+            directory.emplace(out, "formation-ocp", isResult, "summary.json");
+        }
+        catch (const std::runtime_error &e)
+        {
+            throw std::invalid_argument(e.what());  // an unusable --out: bad input, before any work
+        }
         // Overrides go into the scenario so that summary.json records what was run.
         if (starts > 0)
             scenario.solver.multiStart.starts = static_cast<int>(starts);
@@ -138,29 +151,18 @@ namespace
             std::cout << "  seed " << seedResult.software << ": cost " << seedResult.cost << " in "
                       << seedResult.seconds << " s\n";
 
-        try
-        {
-            for (const std::string &path : OcpResultWriter::write(scenario, result, out))
-                std::cout << "  wrote " << path << "\n";
-        }
-        catch (const std::exception &e)
-        {
-            std::cerr << "formation-ocp: " << e.what() << "\n";
-            return 1;
-        }
+        const std::vector<std::string> staged =
+            OcpResultWriter::write(scenario, result, directory->staging());
+        directory->commit();
+        for (const std::string &path : staged)
+            std::cout << "  wrote "
+                      << (std::filesystem::path(out) / std::filesystem::path(path).filename()).string()
+                      << "\n";
         return result.solved ? 0 : 1;
     }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    try
-    {
-        return run(argc, argv);
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "formation-ocp: " << e.what() << "\n";
-        return 1;
-    }
+    return ompl_formation::apps::CommandLine::run("formation-ocp", [&] { return run(argc, argv); });
 }

@@ -1,17 +1,19 @@
 // formation-plan: plans a reconfiguration maneuver of a scenario file with an OMPL geometric planner,
 // re-verifies the path with the certified motion validator and writes it with a summary.
-// Exit codes: 0 solved and verified, 1 not solved within the limit, 2 bad input.
+// Exit codes: 0 solved and verified, 1 not solved within the limit (or the results could not be
+// written), 2 bad input (nothing written).
 #include "ompl_formation/common/AtomicFile.h"
 #include "ompl_formation/common/JsonWriter.h"
 #include "ompl_formation/planners/CountingStateSampler.h"
 #include "ompl_formation/planners/PlannerRegistry.h"
+#include "ompl_formation/smoothing/PathSmoothing.h"
+#include "ompl_formation/smoothing/PathWriter.h"
+#include "ompl_formation/smoothing/TrajectoryWriter.h"
 #include "ompl_formation/spaces/FormationSetup.h"
 #include "ompl_formation/spaces/ProblemFile.h"
 #include "support/CommandLine.h"
 #include "support/OutputDirectory.h"
-#include "support/PathWriter.h"
 #include "support/ProgressLog.h"
-#include "support/SmoothingStage.h"
 #include "viewer/ViewerPage.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -39,8 +41,8 @@ namespace
 {
     struct Options
     {
-        std::string scenario, planner{"connectorrrt"}, out{"out"}, smoother{"ipopt"}, cost{"l1"},
-            decomposition;
+        std::string scenario, planner{"connectorrrt"}, out{"out"};
+        PathSmoothing::Options smoothing;
         std::optional<double> timeLimit, range;
         std::optional<unsigned long> seed;
         std::vector<std::string> params;
@@ -54,10 +56,15 @@ namespace
         po::options_description visible("Options");
         double timeLimit = 0.0, range = 0.0;
         std::string seed;
-        std::string planners;
+        std::string planners, smoothers, smoother = o.smoothing.smoother, cost = "l1", decomposition;
         for (const auto &n : PlannerRegistry::standard().names())
             planners += (planners.empty() ? "" : "|") + n;
+        for (const auto &n : SmootherRegistry::standard().names())
+            smoothers += n + "|";
+        smoothers += PathSmoothing::none;
         const std::string plannerHelp = "geometric planner: " + planners;
+        const std::string smootherHelp =
+            smoothers + ": smooth the plan into a trajectory (formations; none writes the plan's own)";
         auto add = visible.add_options();
         add("help,h", "print this help and exit");
         add("planner", po::value(&o.planner)->default_value(o.planner), plannerHelp.c_str());
@@ -77,11 +84,10 @@ namespace
         add("trials", po::value<std::string>(), "Random-Extend trials per step (ConnectorRRT)");
         add("radius", po::value<std::string>(), "Random-Extend neighbourhood radius (ConnectorRRT)");
         add("max-connector-steps", po::value<std::string>(), "Extend steps per Connect (ConnectorRRT)");
-        add("smoother", po::value(&o.smoother)->default_value(o.smoother),
-            "ipopt|slp|none: smooth the plan into a trajectory (formations; none writes the plan's own)");
-        add("cost", po::value(&o.cost)->default_value(o.cost),
+        add("smoother", po::value(&smoother)->default_value(smoother), smootherHelp.c_str());
+        add("cost", po::value(&cost)->default_value(cost),
             "l1|quadratic: the smoother's cost (Eqs. 2.30, 2.35)");
-        add("decomposition", po::value(&o.decomposition),
+        add("decomposition", po::value(&decomposition),
             "joint|spacecraft: one NLP/LP over all spacecraft, or the seed's one per spacecraft swept "
             "(default: ipopt joint up to 8 spacecraft and spacecraft above under zoh, joint up to 16 under "
             "euler; slp spacecraft)");
@@ -109,11 +115,19 @@ namespace
             text << v;
             return text.str();
         };
-        const auto bad = [](const std::string &message)
-        {
-            std::cerr << "formation-plan: " << message << " (see --help)\n";
-            return 2;
-        };
+        const auto bad = [&line](const std::string &message) { return line.usageError(message); };
+        if (smoother != PathSmoothing::none && !SmootherRegistry::standard().has(smoother))
+            return bad("--smoother expects " + smoothers + ", got '" + smoother + "'");
+        o.smoothing.smoother = smoother;
+        if (cost != "l1" && cost != "quadratic")
+            return bad("--cost expects l1 or quadratic, got '" + cost + "'");
+        o.smoothing.cost = parseCostType(cost);
+        if (!decomposition.empty() && decomposition != "joint" && decomposition != "spacecraft")
+            return bad("--decomposition expects joint or spacecraft, got '" + decomposition + "'");
+        o.smoothing.decomposition = decomposition.empty()      ? Decomposition::Automatic
+                                    : decomposition == "joint" ? Decomposition::Joint
+                                                               : Decomposition::PerSpacecraft;
+        o.smoothing.ownsProcess = true;  // a program: SmootherRegistry::Factory
         if (vm.count("time-limit"))
         {
             if (!(timeLimit > 0.0 && timeLimit <= Scenario::PlannerSettings::maxTimeLimit))
@@ -161,130 +175,119 @@ namespace
         return params;
     }
 
-}  // namespace
+    /** The program (exit codes above); errors that leave it are mapped by CommandLine::run(). */
+    int run(int argc, char **argv)
+    {
+        Options o;
+        if (const int code = parse(argc, argv, o); code >= 0)
+            return code;
+        apps::ProgressLog log(o.quiet);
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
-int main(int argc, char **argv)
-{
-    Options o;
-    if (const int code = parse(argc, argv, o); code >= 0)
-        return code;
-    apps::ProgressLog log(o.quiet);
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-
-    // Problems are read before anything draws random numbers, so that the seed applies to all.
-    std::optional<ProblemFile> problem;
-    try
-    {
-        problem = ProblemFile::load(o.scenario);
-    }
-    catch (const ScenarioError &e)
-    {
-        std::cerr << "formation-plan: " << e.what() << "\n";
-        return 2;
-    }
-    const Scenario::PlannerSettings &settings = problem->plannerSettings();
-    const std::string description =
-        problem->plane() ? "a point among " + std::to_string(problem->plane()->ellipses.size()) + " ellipses"
-                         : std::to_string(problem->formation()->spacecraft.size()) + " spacecraft";
-    const unsigned long seed = o.seed.value_or(settings.seed.value_or(1));
-    ompl::RNG::setSeed(seed);
-    const std::unique_ptr<ConstrainedSetup> owned = problem->makeSetup();
-    ConstrainedSetup &setup = *owned;
-    const auto *formation = dynamic_cast<const FormationSetup *>(&setup);
-    std::optional<apps::SmoothingStage> smoothing;
-    try
-    {
+        // Problems are read before anything draws random numbers, so that the seed applies to all.
+        const ProblemFile problem = ProblemFile::load(o.scenario);
+        const Scenario::PlannerSettings &settings = problem.plannerSettings();
+        const std::string description =
+            problem.plane()
+                ? "a point among " + std::to_string(problem.plane()->ellipses.size()) + " ellipses"
+                : std::to_string(problem.formation()->spacecraft.size()) + " spacecraft";
+        const unsigned long seed = o.seed.value_or(settings.seed.value_or(1));
+        ompl::RNG::setSeed(seed);
+        const std::unique_ptr<ConstrainedSetup> owned = problem.makeSetup();
+        ConstrainedSetup &setup = *owned;
+        const FormationSetup *formation = FormationSetup::of(setup);
+        std::optional<PathSmoothing> smoothing;
         if (formation != nullptr)
-            smoothing.emplace(o.smoother, o.cost, o.decomposition);
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "formation-plan: " << e.what() << "\n";
-        return 2;
-    }
-    // Both sources are checked where they are read: the command line in parse(), the file by its loader.
-    const double timeLimit = o.timeLimit.value_or(settings.timeLimit.value_or(30.0));
+        {
+            smoothing.emplace(*formation, o.smoothing);
+            smoothing->setLog(std::cref(log));
+        }
+        // Both sources are checked where they are read: the command line in parse(), the file by its loader.
+        const double timeLimit = o.timeLimit.value_or(settings.timeLimit.value_or(30.0));
 
-    const CountingStateSampler::Counts samples = CountingStateSampler::install(setup);
-    {
-        std::ostringstream s;
-        s << "loaded " << setup.getProblemName() << ": " << description << ", "
-          << setup.getModel()->numConstraints() << " constraints, seed " << seed;
-        log(s.str());
-    }
-    try
-    {
-        const auto params = plannerParams(o);
-        const auto planner =
-            PlannerRegistry::standard().allocate(o.planner, setup.getSpaceInformation(), params);
-        // The file's range and step apply where the planner has them and the command line is silent.
-        for (const auto &[name, value] : problem->plannerDefaults(planner->params()))
-            if (params.count(name) == 0)
-                planner->params().setParam(name, value);
-        setup.setPlanner(planner);
-        setup.setup();
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "formation-plan: " << e.what() << "\n";
-        return 2;
-    }
-    // Locked and proved writable before planning; the run's files are staged and appear together.
-    std::optional<apps::OutputDirectory> out;
-    try
-    {
-        out.emplace(o.out, "formation-plan", resultFiles, "summary.json");
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "formation-plan: " << e.what() << "\n";
-        return 2;
-    }
-    const std::string &staging = out->staging();
-
-    log("planning with " + setup.getPlanner()->getName() + ", time limit " + JsonWriter::number(timeLimit) +
-        " s");
-    const ob::PlannerStatus status = setup.solve(ob::timedPlannerTerminationCondition(timeLimit));
-    const double planningTime = setup.getLastPlanComputationTime();
-    const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
-    log(std::string("planner returned ") + status.asString() + " after " + JsonWriter::number(planningTime) +
-        " s");
-
-    PathVerification verification;
-    std::optional<og::PathGeometric> path;
-    if (exact)
-    {
-        path = setup.getSolutionPath();
-        verification = setup.verifyPath(*path);
-        log(verification.valid ? "path re-verified: every waypoint valid, every motion certified"
-                               : "path verification FAILED: " + verification.message);
-    }
-    // The path's own outcome, kept apart from the smoothing's: a verified path is written and summarized
-    // as such even when no trajectory passes its check.
-    const bool pathVerified = exact && verification.valid;
-    bool solved = pathVerified;
-    bool trajectoryWritten = false;
-    if (pathVerified && smoothing)
-    {
+        const CountingStateSampler::Counts samples = CountingStateSampler::install(setup);
+        {
+            std::ostringstream s;
+            s << "loaded " << setup.getProblemName() << ": " << description << ", "
+              << setup.getModel()->numConstraints() << " constraints, seed " << seed;
+            log(s.str());
+        }
         try
         {
-            // A smoother never hands back a trajectory that fails its check; if none passes, the
-            // maneuver is not solved and no trajectory is written.
-            trajectoryWritten = smoothing->run(*formation, *path, staging, log);
-            solved = trajectoryWritten;
+            const auto params = plannerParams(o);
+            const auto planner =
+                PlannerRegistry::standard().allocate(o.planner, setup.getSpaceInformation(), params);
+            // The file's range and step apply where the planner has them and the command line is silent.
+            for (const auto &[name, value] : problem.plannerDefaults(planner->params()))
+                if (params.count(name) == 0)
+                    planner->params().setParam(name, value);
+            setup.setPlanner(planner);
+            setup.setup();
         }
-        catch (const std::exception &e)
+        catch (const ompl::Exception &e)
         {
-            std::cerr << "formation-plan: smoothing failed: " << e.what() << "\n";
-            solved = false;
+            throw std::invalid_argument(e.what());  // an unknown planner or parameter: bad input
         }
-    }
+        // Locked and proved writable before planning; the run's files are staged and appear together.
+        std::optional<apps::OutputDirectory> out;
+        try
+        {
+            out.emplace(o.out, "formation-plan", resultFiles, "summary.json");
+        }
+        catch (const std::runtime_error &e)
+        {
+            throw std::invalid_argument(e.what());  // an unusable --out: bad input, before any work
+        }
+        const std::string &staging = out->staging();
 
-    std::vector<std::string> files;  // this run's, as summary.json lists them
-    try
-    {
+        log("planning with " + setup.getPlanner()->getName() + ", time limit " +
+            JsonWriter::number(timeLimit) + " s");
+        const ob::PlannerStatus status = setup.solve(ob::timedPlannerTerminationCondition(timeLimit));
+        const double planningTime = setup.getLastPlanComputationTime();
+        const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
+        log(std::string("planner returned ") + status.asString() + " after " +
+            JsonWriter::number(planningTime) + " s");
+
+        PathVerification verification;
+        std::optional<og::PathGeometric> path;
+        if (exact)
+        {
+            path = setup.getSolutionPath();
+            verification = setup.verifyPath(*path);
+            log(verification.valid ? "path re-verified: every waypoint valid, every motion certified"
+                                   : "path verification FAILED: " + verification.message);
+        }
+        // The path's own outcome, kept apart from the smoothing's: a verified path is written and summarized
+        // as such even when no trajectory passes its check.
+        const bool pathVerified = exact && verification.valid;
+        bool solved = pathVerified;
+        bool trajectoryWritten = false;
+        if (pathVerified && smoothing)
+        {
+            try
+            {
+                // A smoother never hands back a trajectory that fails its check; if none passes, the
+                // maneuver is not solved and no trajectory is written.
+                const SmoothingResult result = smoothing->smooth(*path);
+                if (result.feasible)
+                {
+                    TrajectoryWriter(*formation)
+                        .write(staging, result.trajectory, &result, o.smoothing.smoother);
+                    trajectoryWritten = true;
+                }
+                else
+                    log("no trajectory passed the verification; no trajectory file is written");
+                solved = trajectoryWritten;
+            }
+            catch (const std::exception &e)
+            {
+                std::cerr << "formation-plan: smoothing failed: " << e.what() << "\n";
+                solved = false;
+            }
+        }
+
         if (pathVerified)
-            apps::PathWriter::write(setup, *path, staging);
+            PathWriter::write(setup, *path, staging);
         const auto writeSummary = [&](const std::vector<std::string> &listed)
         {
             AtomicFile file(staging + "/summary.json");
@@ -325,12 +328,12 @@ int main(int argc, char **argv)
             if (smoothing)
                 smoothing->summarize(json);
             else
-                json.field("smoother", "none").null("dynamics");
+                json.field("smoother", PathSmoothing::none).null("dynamics");
             json.field("files", listed);
             json.endObject();
             file.commit();
         };
-        files = out->stagedFiles();
+        std::vector<std::string> files = out->stagedFiles();  // this run's, as summary.json lists them
         if (pathVerified)
             files.push_back("view.html");
         files.push_back("summary.json");  // last, as it is committed
@@ -350,13 +353,7 @@ int main(int argc, char **argv)
                 writeSummary(files);
             }
         out->commit();
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "formation-plan: " << e.what() << "\n";
-        return 2;
-    }
-    {
+
         std::string line = (solved ? "wrote " : "not solved; wrote ") + o.out + "/{";
         for (std::size_t i = 0; i < files.size(); ++i)
             line += (i > 0 ? "," : "") + files[i];
@@ -364,6 +361,11 @@ int main(int argc, char **argv)
         if (pathVerified && smoothing && !trajectoryWritten)
             line += "; no trajectory file was written (no trajectory passed the verification)";
         log(line);
+        return solved ? 0 : 1;
     }
-    return solved ? 0 : 1;
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    return apps::CommandLine::run("formation-plan", [&] { return run(argc, argv); });
 }

@@ -7,11 +7,11 @@
 #include "CoverageMap.h"
 #include "support/CommandLine.h"
 
-#include "ompl_formation/planners/PlannerRegistry.h"
 #include "ompl_formation/common/AtomicFile.h"
 #include "ompl_formation/common/JsonWriter.h"
-#include "ompl_formation/spaces/ProblemFile.h"
 #include "ompl_formation/common/ScenarioError.h"
+#include "ompl_formation/planners/PlannerRegistry.h"
+#include "ompl_formation/spaces/ProblemFile.h"
 
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
@@ -26,84 +26,77 @@ namespace ob = ompl::base;
 namespace po = boost::program_options;
 using namespace ompl_formation;
 
-int main(int argc, char **argv)
+namespace
 {
-    std::string scenario, connector = "potential", out;
-    std::vector<std::string> paramList;
-    unsigned int nx = 141, ny = 0;
-    unsigned long seed = 1;
-    po::options_description visible("Options");
-    visible.add_options()("help,h", "print this help and exit")(
-        "connector", po::value(&connector)->default_value(connector), "direct, potential or random")(
-        "param", po::value(&paramList)->composing(),
-        "NAME=VALUE: a ConnectorRRT parameter (trials, radius, range, step, max_connector_steps, ...); "
-        "repeatable")("grid", po::value(&nx)->default_value(nx), "targets along x (>= 2), corners included")(
-        "grid-y", po::value(&ny), "targets along y (default: as --grid)")(
-        "seed", po::value(&seed)->default_value(seed), "seed of ompl::RNG (>= 1), recorded in the CSV")(
-        "out", po::value(&out), "CSV file to write (required)");
-    po::variables_map vm;
-    const apps::CommandLine line(
-        "coverage-map",
-        "Usage: coverage-map SCENARIO.yaml --connector direct|potential|random --out MAP.csv\n",
-        "SCENARIO.yaml", scenario);
-    if (const int code = line.parse(argc, argv, visible, vm); code >= 0)
-        return code;
-    if (ny == 0)
-        ny = nx;
-    if (scenario.empty() || out.empty() || nx < 2 || ny < 2 || seed == 0)
+    /** The program (exit codes above); errors that leave it are mapped by CommandLine::run(). */
+    int run(int argc, char **argv)
     {
-        std::cerr << "coverage-map: need SCENARIO.yaml, --out, a grid of at least 2 x 2 and a seed >= 1 "
-                     "(see --help)\n";
-        return 2;
-    }
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        std::string scenario, connector = "potential", out;
+        std::vector<std::string> paramList;
+        unsigned int nx = 141, ny = 0;
+        unsigned long seed = 1;
+        po::options_description visible("Options");
+        visible.add_options()("help,h", "print this help and exit")(
+            "connector", po::value(&connector)->default_value(connector), "direct, potential or random")(
+            "param", po::value(&paramList)->composing(),
+            "NAME=VALUE: a ConnectorRRT parameter (trials, radius, range, step, max_connector_steps, ...); "
+            "repeatable")("grid", po::value(&nx)->default_value(nx),
+                          "targets along x (>= 2), corners included")("grid-y", po::value(&ny),
+                                                                      "targets along y (default: as --grid)")(
+            "seed", po::value(&seed)->default_value(seed), "seed of ompl::RNG (>= 1), recorded in the CSV")(
+            "out", po::value(&out), "CSV file to write (required)");
+        po::variables_map vm;
+        const apps::CommandLine line(
+            "coverage-map",
+            "Usage: coverage-map SCENARIO.yaml --connector direct|potential|random --out MAP.csv\n",
+            "SCENARIO.yaml", scenario);
+        if (const int code = line.parse(argc, argv, visible, vm); code >= 0)
+            return code;
+        if (ny == 0)
+            ny = nx;
+        if (scenario.empty() || out.empty() || nx < 2 || ny < 2 || seed == 0)
+            return line.usageError("need SCENARIO.yaml, --out, a grid of at least 2 x 2 and a seed >= 1");
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
-    std::map<std::string, std::string> params{{"connector", connector}};
-    for (const auto &p : paramList)
-    {
-        const auto eq = p.find('=');
-        if (eq == std::string::npos || eq == 0)
+        std::map<std::string, std::string> params{{"connector", connector}};
+        for (const auto &p : paramList)
         {
-            std::cerr << "coverage-map: --param '" << p << "': expected NAME=VALUE\n";
-            return 2;
+            const auto eq = p.find('=');
+            if (eq == std::string::npos || eq == 0)
+                return line.usageError("--param '" + p + "': expected NAME=VALUE");
+            params[p.substr(0, eq)] = p.substr(eq + 1);
         }
-        params[p.substr(0, eq)] = p.substr(eq + 1);
-    }
 
-    std::unique_ptr<ConstrainedSetup> setup;
-    ob::PlannerPtr planner;
-    try
-    {
-        const ProblemFile file = ProblemFile::load(scenario);
-        if (file.plane() == nullptr)
-            throw ScenarioError(scenario, 0, "kind",
-                                "coverage maps are drawn over a plane workspace: expected 'kind: plane'");
-        // Before anything draws a random number, so that the whole map follows from the seed.
-        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
-        setup = file.makeSetup();
-        planner = PlannerRegistry::standard().allocate("connectorrrt", setup->getSpaceInformation());
-        // The scenario's range and step, then the command line's, as formation-benchmark does.
-        auto effective = file.plannerDefaults(planner->params());
-        for (const auto &p : params)
-            effective[p.first] = p.second;
-        planner =
-            PlannerRegistry::standard().allocate("connectorrrt", setup->getSpaceInformation(), effective);
-        setup->setPlanner(planner);
-        setup->setup();
-    }
-    catch (const ScenarioError &e)
-    {
-        std::cerr << "coverage-map: " << e.what() << "\n";
-        return 2;
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "coverage-map: " << scenario << ": " << e.what() << "\n";
-        return 2;
-    }
+        std::unique_ptr<ConstrainedSetup> setup;
+        ob::PlannerPtr planner;
+        try
+        {
+            const ProblemFile file = ProblemFile::load(scenario);
+            if (file.plane() == nullptr)
+                throw ScenarioError(scenario, 0, "kind",
+                                    "coverage maps are drawn over a plane workspace: expected 'kind: plane'");
+            // Before anything draws a random number, so that the whole map follows from the seed.
+            ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
+            setup = file.makeSetup();
+            planner = PlannerRegistry::standard().allocate("connectorrrt", setup->getSpaceInformation());
+            // The scenario's range and step, then the command line's, as formation-benchmark does.
+            auto effective = file.plannerDefaults(planner->params());
+            for (const auto &p : params)
+                effective[p.first] = p.second;
+            planner =
+                PlannerRegistry::standard().allocate("connectorrrt", setup->getSpaceInformation(), effective);
+            setup->setPlanner(planner);
+            setup->setup();
+        }
+        catch (const ScenarioError &)
+        {
+            throw;
+        }
+        catch (const std::exception &e)
+        {
+            throw std::invalid_argument(scenario + ": " + e.what());  // a connector it cannot set up
+        }
 
-    try
-    {
         auto &plane = dynamic_cast<PlaneSetup &>(*setup);
         const auto &rrt = dynamic_cast<const ConnectorRRT &>(*planner);
         benchmarks::CoverageMap map(plane, rrt);
@@ -141,11 +134,11 @@ int main(int argc, char **argv)
         file.commit();
         std::cerr << "coverage-map: wrote " << out << " (" << cells.size() << " targets, " << seconds
                   << " s)\n";
+        return 0;
     }
-    catch (const std::exception &e)
-    {
-        std::cerr << "coverage-map: " << e.what() << "\n";
-        return 1;
-    }
-    return 0;
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    return apps::CommandLine::run("coverage-map", [&] { return run(argc, argv); });
 }

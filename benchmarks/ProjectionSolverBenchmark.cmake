@@ -1,4 +1,4 @@
 # projection-solver-benchmark: PolytopeProjection against Ipopt on Potential-Extend's step program.
 add_executable(projection-solver-benchmark ${CMAKE_CURRENT_LIST_DIR}/ProjectionSolverBenchmark.cpp)
-target_link_libraries(projection-solver-benchmark PRIVATE ompl_formation::ompl_formation PkgConfig::IPOPT)
+target_link_libraries(projection-solver-benchmark PRIVATE formation_app_support PkgConfig::IPOPT)
 formation_set_warnings(projection-solver-benchmark)

@@ -2,6 +2,7 @@
 // docs/connectors.md) solved by PolytopeProjection and by Ipopt, on random programs of the sizes a
 // formation step has. Decides and documents the choice of solver (issue 3). Not a test: it times.
 #include "ompl_formation/planners/PolytopeProjection.h"
+#include "support/CommandLine.h"
 
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
@@ -101,62 +102,68 @@ namespace
         Eigen::MatrixXd a_;
         Eigen::VectorXd b_, y_;
     };
+    /** The tables (no arguments); errors that leave it are mapped by CommandLine::run(). */
+    int run()
+    {
+        std::mt19937 rng(2005);
+        std::normal_distribution<double> normal;
+        std::printf(
+            "| variables n | half-spaces m | PolytopeProjection (ms) | Ipopt (ms) | max difference of y |\n"
+            "| --- | --- | --- | --- | --- |\n");
+        for (const auto &[n, m] :
+             std::vector<std::pair<int, int>>{{6, 2}, {24, 8}, {48, 16}, {96, 32}, {384, 128}})
+        {
+            const int trials = 20;
+            double ours = 0.0, ipopt = 0.0, difference = 0.0;
+            for (int t = 0; t < trials; ++t)
+            {
+                // Sparse rows like a formation's (two spacecraft blocks of 6), 0 feasible, p far outside.
+                Eigen::MatrixXd a = Eigen::MatrixXd::Zero(m, n);
+                std::vector<PolytopeProjection::HalfSpace> hs(m);
+                Eigen::VectorXd b(m), p(n);
+                for (int i = 0; i < n; ++i)
+                    p[i] = normal(rng);
+                for (int k = 0; k < m; ++k)
+                {
+                    const int blocks = n / 6;
+                    for (int block : {static_cast<int>(rng() % blocks), static_cast<int>(rng() % blocks)})
+                        for (int c = 0; c < 6; ++c)
+                            a(k, 6 * block + c) += normal(rng);
+                    for (int c = 0; c < n; ++c)
+                        if (a(k, c) != 0.0)
+                            hs[k].a.push_back({static_cast<std::size_t>(c), a(k, c)});
+                    b[k] = hs[k].b = -0.1 * std::abs(normal(rng));
+                }
+                PolytopeProjection projection;
+                Eigen::VectorXd y;
+                auto start = std::chrono::steady_clock::now();
+                projection.project(p, hs, y);
+                ours += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                            .count();
+
+                Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+                app->Options()->SetIntegerValue("print_level", 0);
+                app->Options()->SetStringValue("sb", "yes");
+                app->Options()->SetNumericValue("tol", 1e-10);
+                app->Options()->SetStringValue("hessian_constant", "yes");
+                app->Options()->SetStringValue("jac_c_constant", "yes");
+                std::istringstream noOptionFile;  // never read ./ipopt.opt
+                app->Initialize(noOptionFile);
+                Ipopt::SmartPtr<ProjectionNlp> nlp = new ProjectionNlp(p, a, b);
+                start = std::chrono::steady_clock::now();
+                app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
+                ipopt += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                             .count();
+                difference = std::max(difference, (nlp->solution() - y).lpNorm<Eigen::Infinity>());
+            }
+            std::printf("| %d | %d | %.4f | %.3f | %.1e |\n", n, m, ours / trials, ipopt / trials,
+                        difference);
+        }
+        return 0;
+    }
 }  // namespace
 
 int main()
 {
-    std::mt19937 rng(2005);
-    std::normal_distribution<double> normal;
-    std::printf(
-        "| variables n | half-spaces m | PolytopeProjection (ms) | Ipopt (ms) | max difference of y |\n"
-        "| --- | --- | --- | --- | --- |\n");
-    for (const auto &[n, m] :
-         std::vector<std::pair<int, int>>{{6, 2}, {24, 8}, {48, 16}, {96, 32}, {384, 128}})
-    {
-        const int trials = 20;
-        double ours = 0.0, ipopt = 0.0, difference = 0.0;
-        for (int t = 0; t < trials; ++t)
-        {
-            // Sparse rows like a formation's (two spacecraft blocks of 6), 0 feasible, p far outside.
-            Eigen::MatrixXd a = Eigen::MatrixXd::Zero(m, n);
-            std::vector<PolytopeProjection::HalfSpace> hs(m);
-            Eigen::VectorXd b(m), p(n);
-            for (int i = 0; i < n; ++i)
-                p[i] = normal(rng);
-            for (int k = 0; k < m; ++k)
-            {
-                const int blocks = n / 6;
-                for (int block : {static_cast<int>(rng() % blocks), static_cast<int>(rng() % blocks)})
-                    for (int c = 0; c < 6; ++c)
-                        a(k, 6 * block + c) += normal(rng);
-                for (int c = 0; c < n; ++c)
-                    if (a(k, c) != 0.0)
-                        hs[k].a.push_back({static_cast<std::size_t>(c), a(k, c)});
-                b[k] = hs[k].b = -0.1 * std::abs(normal(rng));
-            }
-            PolytopeProjection projection;
-            Eigen::VectorXd y;
-            auto start = std::chrono::steady_clock::now();
-            projection.project(p, hs, y);
-            ours +=
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-
-            Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-            app->Options()->SetIntegerValue("print_level", 0);
-            app->Options()->SetStringValue("sb", "yes");
-            app->Options()->SetNumericValue("tol", 1e-10);
-            app->Options()->SetStringValue("hessian_constant", "yes");
-            app->Options()->SetStringValue("jac_c_constant", "yes");
-            std::istringstream noOptionFile;  // never read ./ipopt.opt
-            app->Initialize(noOptionFile);
-            Ipopt::SmartPtr<ProjectionNlp> nlp = new ProjectionNlp(p, a, b);
-            start = std::chrono::steady_clock::now();
-            app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
-            ipopt +=
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-            difference = std::max(difference, (nlp->solution() - y).lpNorm<Eigen::Infinity>());
-        }
-        std::printf("| %d | %d | %.4f | %.3f | %.1e |\n", n, m, ours / trials, ipopt / trials, difference);
-    }
-    return 0;
+    return ompl_formation::apps::CommandLine::run("projection-solver-benchmark", [&] { return run(); });
 }

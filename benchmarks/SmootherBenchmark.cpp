@@ -5,22 +5,15 @@
 // per run. With --nodes, instead the seed's section 2.4 comparison: for each K, Ipopt from no initial guess
 // (straight lines at the parabolic/constant profile: the analog of DIDO) against smoothing the plan,
 // quadratic cost. Method "multistart": the best of 5 Ipopt runs from perturbed warm starts (seed --seed), the
-// reference of the 2% goal. --cold: IpoptSmoother::setWarmStarts(false);
-// --unretained-heap: IpoptSmoother::SolverOptions::retainHeap false; --dynamics zoh|euler: the dynamics model instead of
-// the file's. Usage: smoother-benchmark
-// [--plan-time S] [--seed N] [--cost l1|quadratic|both]
-//                           [--hessian exact|lbfgs|both] [--methods
-//                           ipopt,joint,sweep,slp,simplifier,multistart]
-//                           [--trust-region L|inf [--lazy-rows]] [--attitude-trust-region Q] [--cold]
-//                           [--unretained-heap] [--dynamics zoh|euler]
-//                           [--nodes 8,15,20,30,40,50 [--runs N]] [--ipopt-int|--ipopt-num|--ipopt-str
-//                           NAME=VALUE]... SCENARIO.yaml...
+// reference of the 2% goal. Usage: smoother-benchmark SCENARIO.yaml... [options]; --help lists
+// the options (the shared CommandLine: exit code 2 on a bad command line).
 #include "ompl_formation/planners/ConnectorRRT.h"
 #include "ompl_formation/smoothing/IpoptSmoother.h"
 #include "ompl_formation/smoothing/SlpSmoother.h"
 #include "ompl_formation/smoothing/TimeParameterization.h"
 #include "ompl_formation/spaces/FormationSetup.h"
 #include "ompl_formation/spaces/ScenarioLoader.h"
+#include "support/CommandLine.h"
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/PathSimplifier.h>
@@ -70,90 +63,94 @@ namespace
         return scenario;
     }
 
-    Options parse(int argc, char **argv)
+    /** "NAME=VALUE" of option \a option split in two. \throws std::invalid_argument */
+    std::pair<std::string, std::string> nameValue(const std::string &option, const std::string &text)
     {
-        Options o;
-        for (int a = 1; a < argc; ++a)
+        const auto eq = text.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw std::invalid_argument("--" + option + " expects NAME=VALUE, got '" + text + "'");
+        return {text.substr(0, eq), text.substr(eq + 1)};
+    }
+
+    /** The comma-separated items of \a text. */
+    std::vector<std::string> items(const std::string &text)
+    {
+        std::vector<std::string> out;
+        std::stringstream list(text);
+        for (std::string item; std::getline(list, item, ',');)
+            out.push_back(item);
+        return out;
+    }
+
+    /** Parses the command line into \a o: -1 to go on, else the exit code (0 after --help, 2 on errors). */
+    int parse(int argc, char **argv, Options &o)
+    {
+        namespace po = boost::program_options;
+        std::string cost = "both", hessian = "exact", methods = "ipopt,slp,simplifier", nodes, dynamics;
+        std::vector<std::string> ipoptInt, ipoptNum, ipoptStr;
+        po::options_description visible("Options");
+        auto add = visible.add_options();
+        add("help,h", "print this help and exit");
+        add("plan-time", po::value(&o.planTime)->default_value(o.planTime), "ConnectorRRT's time limit, s");
+        add("seed", po::value(&o.seed)->default_value(o.seed), "ompl::RNG seed (and of multistart)");
+        add("runs", po::value(&o.runs)->default_value(o.runs), "planner runs per scenario (with --nodes)");
+        add("cost", po::value(&cost)->default_value(cost), "l1|quadratic|both");
+        add("hessian", po::value(&hessian)->default_value(hessian), "exact|lbfgs|both (Ipopt methods)");
+        add("methods", po::value(&methods)->default_value(methods),
+            "comma-separated: ipopt, joint, sweep, slp, simplifier, multistart");
+        add("nodes", po::value(&nodes), "comma-separated K: the seed's section 2.4 comparison instead");
+        add("trust-region", po::value(&o.trustRegion), "IpoptSmoother round trust region L, or inf");
+        add("attitude-trust-region", po::value(&o.attitudeTrustRegion), "its attitude trust region Q");
+        add("lazy-rows", "rounds without boxed rows (RoundOptions::boxed false)");
+        add("cold", "IpoptSmoother without warm starts");
+        add("unretained-heap", "IpoptSmoother::SolverOptions::retainHeap false");
+        add("dynamics", po::value(&dynamics), "zoh|euler instead of each file's dynamics model");
+        add("ipopt-int", po::value(&ipoptInt)->composing(), "Ipopt integer option NAME=VALUE (repeatable)");
+        add("ipopt-num", po::value(&ipoptNum)->composing(), "Ipopt numeric option NAME=VALUE (repeatable)");
+        add("ipopt-str", po::value(&ipoptStr)->composing(), "Ipopt string option NAME=VALUE (repeatable)");
+        po::variables_map vm;
+        const apps::CommandLine line("smoother-benchmark",
+                                     "Usage: smoother-benchmark SCENARIO.yaml... [options]\n",
+                                     "SCENARIO.yaml", o.scenarios);
+        if (const int code = line.parse(argc, argv, visible, vm); code >= 0)
+            return code;
+        o.lazyRows = vm.count("lazy-rows") != 0;
+        o.cold = vm.count("cold") != 0;
+        o.unretainedHeap = vm.count("unretained-heap") != 0;
+        if (!dynamics.empty())
         {
-            const std::string arg = argv[a];
-            const auto next = [&]() -> std::string
-            {
-                if (a + 1 >= argc)
-                    throw std::invalid_argument(arg + " needs a value");
-                return argv[++a];
-            };
-            if (arg == "--plan-time")
-                o.planTime = std::stod(next());
-            else if (arg == "--trust-region")
-                o.trustRegion = std::stod(next());
-            else if (arg == "--lazy-rows")
-                o.lazyRows = true;
-            else if (arg == "--cold")
-                o.cold = true;
-            else if (arg == "--unretained-heap")
-                o.unretainedHeap = true;
-            else if (arg == "--dynamics")
-            {
-                const std::string v = next();
-                if (v != "zoh" && v != "euler")
-                    throw std::invalid_argument("--dynamics expects zoh or euler");
-                o.dynamics = v == "zoh" ? Scenario::Dynamics::Zoh : Scenario::Dynamics::Euler;
-            }
-            else if (arg == "--attitude-trust-region")
-                o.attitudeTrustRegion = std::stod(next());
-            else if (arg == "--runs")
-                o.runs = static_cast<unsigned int>(std::stoul(next()));
-            else if (arg == "--seed")
-                o.seed = std::stoul(next());
-            else if (arg == "--cost")
-            {
-                const std::string v = next();
-                o.costs = v == "both" ? std::vector<CostType>{CostType::L1, CostType::Quadratic}
-                                      : std::vector<CostType>{parseCostType(v)};
-            }
-            else if (arg == "--hessian")
-            {
-                const std::string v = next();
-                if (v != "exact" && v != "lbfgs" && v != "both")
-                    throw std::invalid_argument("--hessian expects exact, lbfgs or both");
-                o.exact = v == "both" ? std::vector<bool>{true, false} : std::vector<bool>{v == "exact"};
-            }
-            else if (arg == "--ipopt-int" || arg == "--ipopt-num" || arg == "--ipopt-str")
-            {
-                const std::string v = next();
-                const auto eq = v.find('=');
-                if (eq == std::string::npos)
-                    throw std::invalid_argument(arg + " expects NAME=VALUE");
-                const std::string name = v.substr(0, eq), value = v.substr(eq + 1);
-                if (arg == "--ipopt-int")
-                    o.ipoptIntegers.emplace_back(name, std::stoi(value));
-                else if (arg == "--ipopt-num")
-                    o.ipoptNumbers.emplace_back(name, std::stod(value));
-                else
-                    o.ipoptStrings.emplace_back(name, value);
-            }
-            else if (arg == "--methods" || arg == "--nodes")
-            {
-                std::stringstream list(next());
-                std::string item;
-                if (arg == "--methods")
-                    o.methods.clear();
-                while (std::getline(list, item, ','))
-                {
-                    if (arg == "--methods")
-                        o.methods.push_back(item);
-                    else
-                        o.nodes.push_back(static_cast<unsigned int>(std::stoul(item)));
-                }
-            }
-            else if (!arg.empty() && arg[0] == '-')
-                throw std::invalid_argument("unknown option " + arg);
-            else
-                o.scenarios.push_back(arg);
+            if (dynamics != "zoh" && dynamics != "euler")
+                return line.usageError("--dynamics expects zoh or euler, got '" + dynamics + "'");
+            o.dynamics = dynamics == "zoh" ? Scenario::Dynamics::Zoh : Scenario::Dynamics::Euler;
         }
-        if (o.scenarios.empty())
-            throw std::invalid_argument("no scenario given");
-        return o;
+        if (cost != "both" && cost != "l1" && cost != "quadratic")
+            return line.usageError("--cost expects l1, quadratic or both, got '" + cost + "'");
+        o.costs = cost == "both" ? std::vector<CostType>{CostType::L1, CostType::Quadratic}
+                                 : std::vector<CostType>{parseCostType(cost)};
+        if (hessian != "exact" && hessian != "lbfgs" && hessian != "both")
+            return line.usageError("--hessian expects exact, lbfgs or both, got '" + hessian + "'");
+        o.exact = hessian == "both" ? std::vector<bool>{true, false} : std::vector<bool>{hessian == "exact"};
+        o.methods = items(methods);
+        for (const std::string &k : items(nodes))
+        {
+            if (k.empty() || k.find_first_not_of("0123456789") != std::string::npos)
+                return line.usageError("--nodes expects comma-separated positive integers, got '" + nodes +
+                                       "'");
+            o.nodes.push_back(static_cast<unsigned int>(std::stoul(k)));
+        }
+        for (const std::string &v : ipoptInt)
+        {
+            const auto [name, value] = nameValue("ipopt-int", v);
+            o.ipoptIntegers.emplace_back(name, std::stoi(value));
+        }
+        for (const std::string &v : ipoptNum)
+        {
+            const auto [name, value] = nameValue("ipopt-num", v);
+            o.ipoptNumbers.emplace_back(name, std::stod(value));
+        }
+        for (const std::string &v : ipoptStr)
+            o.ipoptStrings.push_back(nameValue("ipopt-str", v));
+        return -1;
     }
 
     bool plan(FormationSetup &setup, double seconds, ompl::geometric::PathGeometric &path, double &planTime)
@@ -335,113 +332,111 @@ namespace
         }
         return 0;
     }
+    /** The program: 0 after the tables, 2 on a bad command line (CommandLine::run() maps the errors). */
+    int run(int argc, char **argv)
+    {
+        Options o;
+        if (const int code = parse(argc, argv, o); code >= 0)
+            return code;
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        ompl::RNG::setSeed(o.seed);
+        if (!o.nodes.empty())
+            return nodesComparison(o);
+        std::printf(
+            "| scenario | N | K | cost | method | plan s | status | iter | before | after | after/bound | "
+            "smooth s | feasible | min margin fine | fallback |\n");
+        std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        for (const std::string &file : o.scenarios)
+        {
+            try
+            {
+                const Scenario scenario = load(file, o);
+                FormationSetup setup(scenario);
+                ompl::geometric::PathGeometric path(setup.getSpaceInformation());
+                double planTime = 0.0;
+                if (!plan(setup, o.planTime, path, planTime))
+                {
+                    std::printf("| %s | %zu | - | - | - | %.1f | no verified plan | | | | | | | | |\n",
+                                scenario.name.c_str(), scenario.spacecraft.size(), planTime);
+                    std::fflush(stdout);
+                    continue;
+                }
+                for (const CostType cost : o.costs)
+                    for (const std::string &method : o.methods)
+                        for (const bool exact : o.exact)
+                        {
+                            const bool ipopt = method == "ipopt" || method == "joint" || method == "sweep";
+                            if (!ipopt && !exact)
+                                continue;
+                            TimeParameterization tp(setup.getFormationSpace());
+                            tp.configure(scenario);
+                            tp.setProfile(TimeParameterization::profileFor(cost));
+                            const Trajectory initial = tp.compute(path);
+                            SmoothingResult r;
+                            std::string name = method;
+                            if (method == "simplifier")
+                                r = simplify(setup, path, tp, cost);
+                            else if (method == "multistart")
+                                r = multiStart(setup, initial, cost, 5, o.seed, !o.unretainedHeap);
+                            else if (method == "slp")
+                            {
+                                SlpSmoother smoother(setup);
+                                smoother.setCostType(cost);
+                                r = smoother.smooth(initial);
+                            }
+                            else
+                            {
+                                IpoptSmoother smoother(setup);
+                                smoother.setCostType(cost);
+                                IpoptSmoother::SolverOptions solver = smoother.getSolverOptions();
+                                solver.hessian = exact
+                                                     ? IpoptSmoother::HessianApproximation::CentralDifferences
+                                                     : IpoptSmoother::HessianApproximation::LimitedMemory;
+                                solver.warmStarts = !o.cold;
+                                solver.retainHeap = !o.unretainedHeap;
+                                smoother.setSolverOptions(solver);
+                                IpoptSmoother::RoundOptions rounds = smoother.getRoundOptions();
+                                if (o.trustRegion > 0.0)
+                                    rounds.trustRegion = o.trustRegion;
+                                if (o.attitudeTrustRegion > 0.0)
+                                    rounds.attitudeTrustRegion = o.attitudeTrustRegion;
+                                rounds.boxed = !o.lazyRows;
+                                smoother.setRoundOptions(rounds);
+                                if (method == "sweep")
+                                    smoother.setDecomposition(IpoptSmoother::Decomposition::PerSpacecraft);
+                                else if (method == "joint")
+                                    smoother.setDecomposition(IpoptSmoother::Decomposition::Joint);
+                                for (const auto &[option, value] : o.ipoptIntegers)
+                                    smoother.setIntegerOption(option, value);
+                                for (const auto &[option, value] : o.ipoptNumbers)
+                                    smoother.setNumericOption(option, value);
+                                for (const auto &[option, value] : o.ipoptStrings)
+                                    smoother.setStringOption(option, value);
+                                name += exact ? " exact" : " lbfgs";
+                                r = smoother.smooth(initial);
+                            }
+                            std::printf(
+                                "| %s | %zu | %u | %s | %s | %.2f | %s | %d | %.6g | %.6g | %.4f | %.2f | %s "
+                                "| "
+                                "%.4g | %s |\n",
+                                scenario.name.c_str(), scenario.spacecraft.size(), initial.numSteps(),
+                                costTypeName(cost).c_str(), name.c_str(), planTime, r.status.c_str(),
+                                r.iterations, r.costBefore, r.costAfter, r.costAfter / r.costLowerBound,
+                                r.smoothingTimeS, r.feasible ? "yes" : "NO", r.minMarginFine,
+                                r.fallback.empty() ? "-" : r.fallback.c_str());
+                            std::fflush(stdout);
+                        }
+            }
+            catch (const std::exception &e)
+            {
+                std::printf("| %s | error: %s |\n", file.c_str(), e.what());
+            }
+        }
+        return 0;
+    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    Options o;
-    try
-    {
-        o = parse(argc, argv);
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "smoother-benchmark: " << e.what()
-                  << "\nusage: smoother-benchmark [--plan-time S] [--seed N] [--cost l1|quadratic|both] "
-                     "[--hessian exact|lbfgs|both] SCENARIO.yaml...\n";
-        return 2;
-    }
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    ompl::RNG::setSeed(o.seed);
-    if (!o.nodes.empty())
-        return nodesComparison(o);
-    std::printf(
-        "| scenario | N | K | cost | method | plan s | status | iter | before | after | after/bound | "
-        "smooth s | feasible | min margin fine | fallback |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-    for (const std::string &file : o.scenarios)
-    {
-        try
-        {
-            const Scenario scenario = load(file, o);
-            FormationSetup setup(scenario);
-            ompl::geometric::PathGeometric path(setup.getSpaceInformation());
-            double planTime = 0.0;
-            if (!plan(setup, o.planTime, path, planTime))
-            {
-                std::printf("| %s | %zu | - | - | - | %.1f | no verified plan | | | | | | | | |\n",
-                            scenario.name.c_str(), scenario.spacecraft.size(), planTime);
-                std::fflush(stdout);
-                continue;
-            }
-            for (const CostType cost : o.costs)
-                for (const std::string &method : o.methods)
-                    for (const bool exact : o.exact)
-                    {
-                        const bool ipopt = method == "ipopt" || method == "joint" || method == "sweep";
-                        if (!ipopt && !exact)
-                            continue;
-                        TimeParameterization tp(setup.getFormationSpace());
-                        tp.configure(scenario);
-                        tp.setProfile(TimeParameterization::profileFor(cost));
-                        const Trajectory initial = tp.compute(path);
-                        SmoothingResult r;
-                        std::string name = method;
-                        if (method == "simplifier")
-                            r = simplify(setup, path, tp, cost);
-                        else if (method == "multistart")
-                            r = multiStart(setup, initial, cost, 5, o.seed, !o.unretainedHeap);
-                        else if (method == "slp")
-                        {
-                            SlpSmoother smoother(setup);
-                            smoother.setCostType(cost);
-                            r = smoother.smooth(initial);
-                        }
-                        else
-                        {
-                            IpoptSmoother smoother(setup);
-                            smoother.setCostType(cost);
-                            IpoptSmoother::SolverOptions solver = smoother.getSolverOptions();
-                            solver.hessian = exact ? IpoptSmoother::HessianApproximation::CentralDifferences
-                                                   : IpoptSmoother::HessianApproximation::LimitedMemory;
-                            solver.warmStarts = !o.cold;
-                            solver.retainHeap = !o.unretainedHeap;
-                            smoother.setSolverOptions(solver);
-                            IpoptSmoother::RoundOptions rounds = smoother.getRoundOptions();
-                            if (o.trustRegion > 0.0)
-                                rounds.trustRegion = o.trustRegion;
-                            if (o.attitudeTrustRegion > 0.0)
-                                rounds.attitudeTrustRegion = o.attitudeTrustRegion;
-                            rounds.boxed = !o.lazyRows;
-                            smoother.setRoundOptions(rounds);
-                            if (method == "sweep")
-                                smoother.setDecomposition(IpoptSmoother::Decomposition::PerSpacecraft);
-                            else if (method == "joint")
-                                smoother.setDecomposition(IpoptSmoother::Decomposition::Joint);
-                            for (const auto &[option, value] : o.ipoptIntegers)
-                                smoother.setIntegerOption(option, value);
-                            for (const auto &[option, value] : o.ipoptNumbers)
-                                smoother.setNumericOption(option, value);
-                            for (const auto &[option, value] : o.ipoptStrings)
-                                smoother.setStringOption(option, value);
-                            name += exact ? " exact" : " lbfgs";
-                            r = smoother.smooth(initial);
-                        }
-                        std::printf(
-                            "| %s | %zu | %u | %s | %s | %.2f | %s | %d | %.6g | %.6g | %.4f | %.2f | %s | "
-                            "%.4g | %s |\n",
-                            scenario.name.c_str(), scenario.spacecraft.size(), initial.numSteps(),
-                            costTypeName(cost).c_str(), name.c_str(), planTime, r.status.c_str(),
-                            r.iterations, r.costBefore, r.costAfter, r.costAfter / r.costLowerBound,
-                            r.smoothingTimeS, r.feasible ? "yes" : "NO", r.minMarginFine,
-                            r.fallback.empty() ? "-" : r.fallback.c_str());
-                        std::fflush(stdout);
-                    }
-        }
-        catch (const std::exception &e)
-        {
-            std::printf("| %s | error: %s |\n", file.c_str(), e.what());
-        }
-    }
-    return 0;
+    return apps::CommandLine::run("smoother-benchmark", [&] { return run(argc, argv); });
 }

@@ -6,9 +6,12 @@ formation_add_module(smoothing
   src/ZohDynamics.cpp
   src/HeldInputDynamics.cpp
   src/IpoptSmoother.cpp
+  src/PathSmoothing.cpp
+  src/PathWriter.cpp
   src/ProgramLp.cpp
   src/SlpSmoother.cpp
   src/Smoother.cpp
+  src/SmootherRegistry.cpp
   src/SmoothingProgram.cpp
   src/IpoptSmoothingNlp.cpp
   src/StepInputs.cpp

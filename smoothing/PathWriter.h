@@ -1,5 +1,5 @@
-#ifndef OMPL_FORMATION_APPS_SUPPORT_PATH_WRITER_
-#define OMPL_FORMATION_APPS_SUPPORT_PATH_WRITER_
+#ifndef OMPL_FORMATION_SMOOTHING_PATH_WRITER_
+#define OMPL_FORMATION_SMOOTHING_PATH_WRITER_
 
 #include "ompl_formation/common/JsonWriter.h"
 #include "ompl_formation/spaces/ConstrainedSetup.h"
@@ -8,17 +8,19 @@
 
 #include <string>
 
-namespace ompl_formation::apps
+namespace ompl_formation
 {
     /** \brief Writes a planned path as path.csv and path.json, each atomically. A formation path
         has one CSV row per waypoint and spacecraft (waypoint, spacecraft, x, y, z, qx, qy, qz, qw;
         quaternions scalar last, body to inertial, docs/constraints.md); a plane path one row per
         waypoint (waypoint, x, y). path.json adds the problem's geometry (writeGeometry()); a plane
-        path also every constraint's true and safe margins per waypoint. */
+        path also every constraint's true and safe margins per waypoint. Beside TrajectoryWriter, which
+        writes what a smoother makes of the path; formation-plan writes both. */
     class PathWriter
     {
       public:
-        /** \brief Writes \a path of \a setup into directory \a dir. */
+        /** \brief Writes \a path of \a setup (a FormationSetup or a PlaneSetup) into the existing
+            directory \a dir. \throws std::runtime_error if a file cannot be written. */
         static void write(const ConstrainedSetup &setup, const ompl::geometric::PathGeometric &path,
                           const std::string &dir);
 
@@ -36,6 +38,6 @@ namespace ompl_formation::apps
         static void writePlane(const ConstrainedSetup &setup, const ompl::geometric::PathGeometric &path,
                                const std::string &dir);
     };
-}  // namespace ompl_formation::apps
+}  // namespace ompl_formation
 
 #endif

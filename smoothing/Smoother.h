@@ -58,8 +58,12 @@ namespace ompl_formation
         /** \brief See setProgressCallback(). */
         const SmootherProgress &getProgressCallback() const { return progress_; }
 
-        /** \brief Largest accepted dynamics residual, boundary error and bounds excursion; default 1e-6 (a
-         * trajectory is the motion its inputs produce to integrator accuracy). */
+        /** \brief The default of setAcceptanceTolerance(): 1e-6 (a trajectory is the motion its inputs
+            produce to integrator accuracy). */
+        static constexpr double defaultAcceptanceTolerance = 1e-6;
+
+        /** \brief Largest accepted dynamics residual, boundary error and bounds excursion; default
+            defaultAcceptanceTolerance. */
         void setAcceptanceTolerance(double tolerance);
         /** \brief See setAcceptanceTolerance(). */
         double getAcceptanceTolerance() const { return tolerance_; }
@@ -111,7 +115,7 @@ namespace ompl_formation
         TrajectoryVerifier verifier_;
         CostType cost_{CostType::L1};
         SmootherProgress progress_;
-        double tolerance_{1e-6};
+        double tolerance_{defaultAcceptanceTolerance};
         Scenario scenario_;
         unsigned int marginRetries_{2};
     };

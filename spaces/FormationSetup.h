@@ -30,6 +30,10 @@ namespace ompl_formation
 
         const std::string &getProblemName() const override { return scenario_.name; }
 
+        /** \brief \a setup as a FormationSetup, or nullptr if it is another kind of problem (a
+            PlaneSetup): the one type test of the programs and writers that take either kind. */
+        static const FormationSetup *of(const ConstrainedSetup &setup);
+
         /** \brief Writes the scenario's start (\a goal false) or goal configuration into \a state. */
         void configuration(bool goal, ompl::base::State *state) const;
 

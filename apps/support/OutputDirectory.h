@@ -1,6 +1,7 @@
 #ifndef OMPL_FORMATION_APPS_SUPPORT_OUTPUT_DIRECTORY_
 #define OMPL_FORMATION_APPS_SUPPORT_OUTPUT_DIRECTORY_
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -12,8 +13,8 @@ namespace ompl_formation::apps
         on it (flock() of DIR/.lock, released when the process ends however it ends, so a second run
         on the same directory fails at once instead of mixing files) and creates a private staging
         directory DIR/.staging-XXXXXX, which also proves the directory writable. The run writes its
-        files into staging(); commit() then removes the earlier run's result files (any of
-        \a resultNames that this run did not write), renames every staged file into DIR and renames
+        files into staging(); commit() then removes the earlier run's result files (any file of DIR that
+        is a result name and that this run did not write), renames every staged file into DIR and renames
         the file named \a last (the summary, which lists the run's files) last. A reader therefore
         sees either the earlier run's results, or a directory without \a last while commit() runs, or
         this run's results: a run's results are the files its summary lists. Without commit() (an
@@ -28,6 +29,10 @@ namespace ompl_formation::apps
             another process holds its lock. */
         OutputDirectory(std::string dir, std::string program, std::vector<std::string> resultNames,
                         std::string last);
+        /** \brief As above for a program whose result names are not a fixed list (formation-ocp's
+            phase_K.csv, one per phase): \a isResult tells whether a file name is one. */
+        OutputDirectory(std::string dir, std::string program,
+                        std::function<bool(const std::string &)> isResult, std::string last);
         /** \brief Removes the staging directory if commit() did not run; releases the lock. */
         ~OutputDirectory();
         OutputDirectory(const OutputDirectory &) = delete;
@@ -47,7 +52,7 @@ namespace ompl_formation::apps
 
       private:
         std::string dir_, program_, staging_, last_;
-        std::vector<std::string> resultNames_;
+        std::function<bool(const std::string &)> isResult_;
         int lock_{-1};
         bool committed_{false};
     };

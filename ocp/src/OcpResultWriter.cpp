@@ -1,8 +1,8 @@
 #include "ompl_formation/ocp/OcpResultWriter.h"
 
-#include "ompl_formation/ocp/MinimumTimeBound.h"
 #include "ompl_formation/common/AtomicFile.h"
 #include "ompl_formation/common/JsonWriter.h"
+#include "ompl_formation/ocp/MinimumTimeBound.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -168,7 +168,8 @@ namespace ompl_formation
                 return v;
             }
 
-            void writeSummary(std::ostream &out, const OcpScenario &s, const OcpSolver::Result &r)
+            void writeSummary(std::ostream &out, const OcpScenario &s, const OcpSolver::Result &r,
+                              const std::vector<std::string> &files)
             {
                 JsonWriter json(out);
                 json.beginObject();
@@ -250,6 +251,7 @@ namespace ompl_formation
                     json.endObject();
                 }
                 json.endArray();
+                json.field("files", files);
                 json.endObject();
                 out << "\n";
             }
@@ -265,18 +267,22 @@ namespace ompl_formation
             fs::create_directories(dir);
             // Every file is written under a temporary name first; renamed together at the end,
             // summary.json last: its presence means the set is complete.
+            std::vector<std::string> names;  // the run's files, as summary.json lists them
+            for (std::size_t k = 0; k < result.trajectories.size(); ++k)
+                names.push_back("phase_" + std::to_string(k + 1) + ".csv");
+            names.insert(names.end(), {"trajectory.json", "summary.json"});
             std::vector<std::unique_ptr<AtomicFile>> pending;
             std::vector<std::string> written;
-            const auto open = [&](const fs::path &path) -> std::ostream &
+            const auto open = [&](const std::string &name) -> std::ostream &
             {
-                pending.push_back(std::make_unique<AtomicFile>(path.string()));
-                written.push_back(path.string());
+                pending.push_back(std::make_unique<AtomicFile>((dir / name).string()));
+                written.push_back((dir / name).string());
                 return pending.back()->stream();
             };
             for (std::size_t k = 0; k < result.trajectories.size(); ++k)
-                writeCsv(open(dir / ("phase_" + std::to_string(k + 1) + ".csv")), result.trajectories[k]);
-            writeTrajectory(open(dir / "trajectory.json"), scenario, result);
-            writeSummary(open(dir / "summary.json"), scenario, result);
+                writeCsv(open(names[k]), result.trajectories[k]);
+            writeTrajectory(open("trajectory.json"), scenario, result);
+            writeSummary(open("summary.json"), scenario, result, names);
             for (const auto &file : pending)
                 file->commit();
             return written;

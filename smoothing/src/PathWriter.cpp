@@ -1,17 +1,16 @@
-#include "PathWriter.h"
+#include "ompl_formation/smoothing/PathWriter.h"
 
 #include "ompl_formation/common/AtomicFile.h"
 #include "ompl_formation/common/JsonWriter.h"
-
 #include "ompl_formation/spaces/PlaneConstraintModel.h"
 #include "ompl_formation/spaces/PlaneSetup.h"
 
-namespace ompl_formation::apps
+namespace ompl_formation
 {
     void PathWriter::write(const ConstrainedSetup &setup, const ompl::geometric::PathGeometric &path,
                            const std::string &dir)
     {
-        if (const auto *formation = dynamic_cast<const FormationSetup *>(&setup))
+        if (const FormationSetup *formation = FormationSetup::of(setup))
             writeFormation(*formation, path, dir);
         else
             writePlane(setup, path, dir);
@@ -132,4 +131,4 @@ namespace ompl_formation::apps
         json.endObject();
         file.commit();
     }
-}  // namespace ompl_formation::apps
+}  // namespace ompl_formation

@@ -35,6 +35,11 @@ namespace ompl_formation
         setStartAndGoalStates(start, goal);
     }
 
+    const FormationSetup *FormationSetup::of(const ConstrainedSetup &setup)
+    {
+        return dynamic_cast<const FormationSetup *>(&setup);
+    }
+
     void FormationSetup::configuration(bool goal, ob::State *state) const
     {
         for (unsigned int i = 0; i < scenario_.spacecraft.size(); ++i)

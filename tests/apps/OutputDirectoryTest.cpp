@@ -2,6 +2,8 @@
 // (issue 18).
 #include "support/OutputDirectory.h"
 
+#include "../common/TestFiles.h"
+
 #include <catch2/catch.hpp>
 
 #include <sys/file.h>
@@ -16,6 +18,7 @@
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 using ompl_formation::apps::OutputDirectory;
+using ompl_formation::test::visibleFiles;
 
 namespace
 {
@@ -39,16 +42,6 @@ namespace
         return std::string(std::istreambuf_iterator<char>(in), {});
     }
 
-    /** The visible files of \a dir (the lock file and staging directories are hidden). */
-    std::vector<std::string> visible(const fs::path &dir)
-    {
-        std::vector<std::string> out;
-        for (const auto &e : fs::directory_iterator(dir))
-            if (e.path().filename().string()[0] != '.')
-                out.push_back(e.path().filename().string());
-        std::sort(out.begin(), out.end());
-        return out;
-    }
 }  // namespace
 
 TEST_CASE("OutputDirectory: files appear only at commit, the summary with them", "[apps][hostile]")
@@ -58,10 +51,10 @@ TEST_CASE("OutputDirectory: files appear only at commit, the summary with them",
     CHECK(fs::is_directory(out.staging()));
     write(fs::path(out.staging()) / "a.csv", "1");
     write(fs::path(out.staging()) / "summary.json", "{}");
-    CHECK(visible(dir).empty());
+    CHECK(visibleFiles(dir).empty());
     CHECK(out.stagedFiles() == std::vector<std::string>{"a.csv", "summary.json"});
     out.commit();
-    CHECK(visible(dir) == std::vector<std::string>{"a.csv", "summary.json"});
+    CHECK(visibleFiles(dir) == std::vector<std::string>{"a.csv", "summary.json"});
     CHECK_FALSE(fs::exists(out.staging()));
 }
 
@@ -80,7 +73,7 @@ TEST_CASE("OutputDirectory: an earlier run's files that this run did not write a
         write(fs::path(out.staging()) / "summary.json", "new");
         out.commit();
     }
-    CHECK(visible(dir) == std::vector<std::string>{"a.csv", "notes.txt", "summary.json"});
+    CHECK(visibleFiles(dir) == std::vector<std::string>{"a.csv", "notes.txt", "summary.json"});
     CHECK(read(dir / "a.csv") == "new");
     CHECK(read(dir / "summary.json") == "new");
 }
@@ -98,7 +91,7 @@ TEST_CASE("OutputDirectory: without commit (an error, a full disk) the directory
         write(fs::path(staging) / "a.csv", "new");
     }
     CHECK_FALSE(fs::exists(staging));
-    CHECK(visible(dir) == std::vector<std::string>{"a.csv"});
+    CHECK(visibleFiles(dir) == std::vector<std::string>{"a.csv"});
     CHECK(read(dir / "a.csv") == "old");
 }
 
@@ -132,4 +125,24 @@ TEST_CASE("OutputDirectory: a path that cannot be a directory is refused before 
                       Contains("output directory '" + dir.string() + "'"));
     CHECK_THROWS_WITH(OutputDirectory((dir / "sub").string(), "test", names, "summary.json"),
                       Contains("cannot create output directory"));
+}
+
+TEST_CASE("OutputDirectory: result names given by a rule (formation-ocp's phase_K.csv)", "[apps][hostile]")
+{
+    const fs::path dir = freshDir("rule");
+    fs::create_directories(dir);
+    for (const char *name : {"phase_1.csv", "phase_2.csv", "phase_3.csv", "summary.json", "notes.txt"})
+        write(dir / name, "old");
+    {
+        OutputDirectory out(
+            dir.string(), "test",
+            [](const std::string &name) { return name.rfind("phase_", 0) == 0 || name == "summary.json"; },
+            "summary.json");
+        write(fs::path(out.staging()) / "phase_1.csv", "new");
+        write(fs::path(out.staging()) / "summary.json", "new");
+        out.commit();
+    }
+    // The earlier run's phase_2.csv and phase_3.csv are gone; the user's file stays.
+    CHECK(visibleFiles(dir) == std::vector<std::string>{"notes.txt", "phase_1.csv", "summary.json"});
+    CHECK(read(dir / "phase_1.csv") == "new");
 }

@@ -4,6 +4,8 @@
 #include "viewer/JsonValue.h"
 #include "viewer/ViewerPage.h"
 
+#include "../common/TestFiles.h"
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -12,6 +14,8 @@
 
 namespace fs = std::filesystem;
 using namespace ompl_formation::apps;
+using ompl_formation::test::occurrences;
+using ompl_formation::test::readText;
 
 namespace
 {
@@ -26,22 +30,6 @@ namespace
     void writeText(const fs::path &file, const std::string &text)
     {
         std::ofstream(file) << text;
-    }
-
-    std::string readText(const fs::path &file)
-    {
-        std::ifstream in(file);
-        std::stringstream text;
-        text << in.rdbuf();
-        return text.str();
-    }
-
-    std::size_t count(const std::string &text, const std::string &what)
-    {
-        std::size_t n = 0;
-        for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
-            ++n;
-        return n;
     }
 
     /** A two-spacecraft result as formation-plan writes it (abridged), with a hostile spacecraft name. */
@@ -103,9 +91,9 @@ TEST_CASE("ViewerPage inlines the template, three.js and the slimmed result file
     CHECK_FALSE(fs::exists(dir / "view.html.partial"));
     const std::string html = readText(dir / "view.html");
     // Four script elements and no more: the data's "</script>" and "<!--" are escaped.
-    CHECK(count(html, "</script>") == 4);
-    CHECK(count(html, "<!--") == 1);  // the template's own comment
-    CHECK(count(html, "@*/") == 0);   // every marker filled
+    CHECK(occurrences(html, "</script>") == 4);
+    CHECK(occurrences(html, "<!--") == 1);  // the template's own comment
+    CHECK(occurrences(html, "@*/") == 0);   // every marker filled
     CHECK(html.find("REVISION=\"111\"") != std::string::npos);
     CHECK(html.find("OrbitControls") != std::string::npos);
     Embedded e = embedded(dir / "view.html");

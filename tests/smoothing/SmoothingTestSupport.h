@@ -3,6 +3,7 @@
 
 // Helpers shared by the smoothing tests: scenario loading and initial paths.
 #include "ompl_formation/planners/ConnectorRRT.h"
+#include "ompl_formation/smoothing/Smoother.h"
 #include "ompl_formation/spaces/FormationSetup.h"
 #include "ompl_formation/spaces/ScenarioLoader.h"
 
@@ -16,6 +17,21 @@
 
 namespace smoothing_test
 {
+    /** A smoother that hands back its input (it splits nothing: Smoother's default Joint), for
+        registries of the tests' own. */
+    class Unchanged : public ompl_formation::Smoother
+    {
+      public:
+        using Smoother::Smoother;
+        std::string getName() const override { return "unchanged"; }
+
+      protected:
+        Candidate optimize(const ompl_formation::Trajectory &initial) override
+        {
+            return {initial, "unchanged", 0};
+        }
+    };
+
     inline ompl_formation::Scenario scenario(const std::string &name)
     {
         return ompl_formation::ScenarioLoader::load(std::string(FORMATION_SOURCE_DIR) + "/scenarios/" + name +

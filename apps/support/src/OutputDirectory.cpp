@@ -28,10 +28,20 @@ namespace ompl_formation::apps
 
     OutputDirectory::OutputDirectory(std::string dir, std::string program,
                                      std::vector<std::string> resultNames, std::string last)
+        : OutputDirectory(
+              std::move(dir), std::move(program),
+              [names = std::move(resultNames)](const std::string &name)
+              { return std::find(names.begin(), names.end(), name) != names.end(); },
+              std::move(last))
+    {
+    }
+
+    OutputDirectory::OutputDirectory(std::string dir, std::string program,
+                                     std::function<bool(const std::string &)> isResult, std::string last)
         : dir_(std::move(dir)),
           program_(std::move(program)),
           last_(std::move(last)),
-          resultNames_(std::move(resultNames))
+          isResult_(std::move(isResult))
     {
         const std::string where = "output directory '" + dir_ + "'";
         std::error_code error;
@@ -102,9 +112,16 @@ namespace ompl_formation::apps
         // The summary goes first, so that no summary ever lists files of another run.
         if (::unlink((dir_ + "/" + last_).c_str()) != 0 && errno != ENOENT)
             fail("cannot remove the earlier " + last_);
-        for (const std::string &name : resultNames_)
-            if (std::find(staged.begin(), staged.end(), name) == staged.end() &&
-                ::unlink((dir_ + "/" + name).c_str()) != 0 && errno != ENOENT)
+        std::vector<std::string> earlier;
+        for (const auto &entry : fs::directory_iterator(dir_))
+        {
+            const std::string name = entry.path().filename().string();
+            if (entry.is_regular_file() && isResult_(name) &&
+                std::find(staged.begin(), staged.end(), name) == staged.end())
+                earlier.push_back(name);
+        }
+        for (const std::string &name : earlier)
+            if (::unlink((dir_ + "/" + name).c_str()) != 0 && errno != ENOENT)
                 fail("cannot remove the earlier run's " + name);
         std::vector<std::string> order;
         for (const std::string &name : staged)

@@ -1,6 +1,6 @@
 #include "viewer/ViewerPage.h"
 
-#include "support/PathWriter.h"
+#include "ompl_formation/smoothing/PathWriter.h"
 #include "viewer/JsonValue.h"
 
 #include "ompl_formation/common/AtomicFile.h"

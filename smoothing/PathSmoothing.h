@@ -1,0 +1,96 @@
+#ifndef OMPL_FORMATION_SMOOTHING_PATH_SMOOTHING_
+#define OMPL_FORMATION_SMOOTHING_PATH_SMOOTHING_
+
+#include "ompl_formation/common/JsonWriter.h"
+#include "ompl_formation/smoothing/Decomposition.h"
+#include "ompl_formation/smoothing/SmootherRegistry.h"
+#include "ompl_formation/smoothing/SmoothingResult.h"
+#include "ompl_formation/spaces/FormationSetup.h"
+
+#include <ompl/geometric/PathGeometric.h>
+
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace ompl_formation
+{
+    /** \brief From a verified plan of a formation to a verified trajectory: steps 3-4 of the seed's
+        Find-Reconfiguration (section 2.2). smooth() time-parameterizes the path as the scenario says
+        (TimeParameterization::configure(): its dynamics model, time step or total time, the cost's
+        velocity profile), runs the chosen smoother of a SmootherRegistry from it, or none, and returns
+        what passed the check.
+
+        The rules when the optimizer's answer does not pass: a smoother falls back to its initial
+        trajectory (Smoother::smooth(), SmoothingResult::fallback says why). Without a smoother
+        (PathSmoothing::none) the answer is the plan itself flown on its direct motions, at rest at
+        every waypoint (TimeParameterization::computeOnPath()), checked by the TrajectoryVerifier like
+        a smoothed trajectory at the smoothers' acceptance tolerance (Smoother::getAcceptanceTolerance(),
+        1e-6). Either way SmoothingResult::feasible is false when nothing passed: there is no
+        trajectory to fly. */
+    class PathSmoothing
+    {
+      public:
+        /** \brief The choice of no smoother ("none"). */
+        static const std::string none;
+
+        /** \brief What to run. */
+        struct Options
+        {
+            /** \brief A name of the registry, or none; default "ipopt". */
+            std::string smoother{"ipopt"};
+            /** \brief The cost minimized (and the velocity profile of the start); default L1 (Eq. 2.30). */
+            CostType cost{CostType::L1};
+            /** \brief The smoother's decomposition; default Automatic (its own choice by size and model). */
+            Decomposition decomposition{Decomposition::Automatic};
+            /** \brief The caller owns its process (SmootherRegistry::Factory); default false. */
+            bool ownsProcess{false};
+        };
+
+        /** \brief Progress lines ("smoothing with ipopt (L1 cost)", every 10th iteration, the outcome). */
+        using Log = std::function<void(const std::string &line)>;
+
+        /** \brief Smoothing of paths of \a setup with \a options, the smoothers of \a registry (both must
+            outlive this object). \throws std::invalid_argument naming the accepted names if
+            options.smoother is neither a name of \a registry nor none. */
+        PathSmoothing(const FormationSetup &setup, Options options,
+                      const SmootherRegistry &registry = SmootherRegistry::standard());
+
+        /** \brief Where progress lines go; default nowhere. */
+        void setLog(Log log) { log_ = std::move(log); }
+
+        /** \brief Smooths \a path (a verified plan of the setup, at least two waypoints): see the class.
+            The result is also kept for summarize(). */
+        SmoothingResult smooth(const ompl::geometric::PathGeometric &path);
+
+        /** \brief The options. */
+        const Options &getOptions() const { return options_; }
+
+        /** \brief The decomposition the smoother used in the last smooth() (Automatic resolved); empty
+            before smooth() and without a smoother. */
+        const std::optional<Decomposition> &usedDecomposition() const { return used_; }
+
+        /** \brief The last smooth()'s result; empty before. */
+        const std::optional<SmoothingResult> &lastResult() const { return result_; }
+
+        /** \brief Writes the smoothing members of a run summary into the open object of \a json: "smoother",
+            "cost" ("l1", "quadratic"), "decomposition" ("joint", "spacecraft" or null), "dynamics"
+            ("zoh", "euler": the trajectory's DynamicsModel::name(), null before smooth()), then the last
+            result's costs, margins (length units), times (s), outcome, status, fallback, iterations,
+            feasibility, step count and time step (s), all null before smooth(). */
+        void summarize(JsonWriter &json) const;
+
+      private:
+        void log(const std::string &line) const;
+
+        const FormationSetup &setup_;
+        Options options_;
+        const SmootherRegistry &registry_;
+        Log log_;
+        std::string dynamics_;
+        std::optional<Decomposition> used_;
+        std::optional<SmoothingResult> result_;
+    };
+}  // namespace ompl_formation
+
+#endif
