@@ -1,9 +1,13 @@
 // The examples of docs/api.md, built against the installed package: a Scenario built in code
 // (no file) planned with ConnectorRRT, and a ConstraintModel wired into the user's own validity
-// checker, planned with OMPL's RRTConnect. Prints "api ok" when every check holds.
+// checker, planned with OMPL's RRTConnect; the plan smoothed (PathSmoothing) and written (PathWriter,
+// TrajectoryWriter). Prints "api ok" when every check holds.
 #include "Expect.h"
 
 #include <ompl_formation/planners/ConnectorRRT.h>
+#include <ompl_formation/smoothing/PathSmoothing.h>
+#include <ompl_formation/smoothing/PathWriter.h>
+#include <ompl_formation/smoothing/TrajectoryWriter.h>
 #include <ompl_formation/spaces/FormationSetup.h>
 
 #include <ompl/base/StateValidityChecker.h>
@@ -13,6 +17,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -97,6 +102,22 @@ int main()
         // [plan]
         expect(setup.getModel()->numConstraints() == 2, "one collision pair and one pointing constraint");
         expect(solved, "ConnectorRRT solves the scenario built in code");
+        const std::string dir =
+            (std::filesystem::temp_directory_path() / "ompl_formation_api_example").string();
+        std::filesystem::create_directories(dir);
+        // [smooth]
+        of::PathSmoothing::Options options;  // Ipopt, L1 cost (Eq. 2.30), its own decomposition
+        of::PathSmoothing smoothing(setup, options);
+        const of::SmoothingResult result = smoothing.smooth(setup.getSolutionPath());
+        if (result.feasible)  // it passed the TrajectoryVerifier; otherwise there is nothing to fly
+            of::TrajectoryWriter(setup).write(dir, result.trajectory, &result, options.smoother);
+        of::PathWriter::write(setup, setup.getSolutionPath(), dir);  // path.csv, path.json
+        // [smooth]
+        expect(result.feasible, "the smoothed trajectory passes its check");
+        expect(
+            std::filesystem::exists(dir + "/trajectory.json") && std::filesystem::exists(dir + "/path.csv"),
+            "the trajectory and the path are written");
+        std::filesystem::remove_all(dir);
     }
     {
         // [wire]
