@@ -7,11 +7,13 @@
 // Not a test: it times. Usage: qp-solver-benchmark [repeats (default 20) [refinement steps (default: the
 // solver's)]]
 #include "ompl_formation/smoothing/InteriorPointQp.h"
+#include "support/CommandLine.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -94,43 +96,79 @@ namespace
         clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
         return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
     }
+    /** \a text as an integer >= \a lo, the positional argument \a what. \throws std::invalid_argument */
+    int number(const std::string &text, const std::string &what, int lo)
+    {
+        std::size_t end = 0;
+        int value = lo - 1;
+        try
+        {
+            value = std::stoi(text, &end);
+        }
+        catch (const std::logic_error &)  // not a number, or out of range
+        {
+        }
+        if (end != text.size() || value < lo)
+            throw std::invalid_argument(what + " expects an integer >= " + std::to_string(lo) + ", got '" +
+                                        text + "'");
+        return value;
+    }
+
+    /** The table (usage above); errors that leave it are mapped by CommandLine::run(). */
+    int run(int argc, char **argv)
+    {
+        std::vector<std::string> arguments;
+        boost::program_options::options_description visible("Options");
+        visible.add_options()("help,h", "print this help and exit");
+        boost::program_options::variables_map vm;
+        const apps::CommandLine line("qp-solver-benchmark",
+                                     "Usage: qp-solver-benchmark [REPEATS (default 20) [REFINEMENT_STEPS "
+                                     "(default: the solver's)]]\n",
+                                     "REPEATS", arguments, 0);
+        if (const int code = line.parse(argc, argv, visible, vm); code >= 0)
+            return code;
+        if (arguments.size() > 2)
+            return line.usageError("expected at most two arguments, got " + std::to_string(arguments.size()));
+        const int repeats = arguments.empty() ? 20 : number(arguments[0], "repeats", 1);
+        const double dt = 1.0;
+        std::printf(
+            "| K | n | p | m | status | iterations | objective | 2 |D|_1 / ((K-1) dt) | first solve (ms) "
+            "| median solve, cached analysis (ms) | median / K (us) |\n");
+        std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+        for (int stages : {25, 50, 100, 200, 400, 800})
+        {
+            // The distance grows with K so that the bang-off-bang pushes stay inside |u| <= uMax = 1.
+            const Eigen::Vector3d distance = 0.05 * stages * Eigen::Vector3d(1.0, -2.0, 0.5);
+            const InteriorPointQp::Problem problem = fuelProblem(stages, dt, distance, 1.0);
+            InteriorPointQp solver;
+            InteriorPointQp::Settings settings;
+            if (arguments.size() > 1)
+                settings.refinementSteps = number(arguments[1], "refinement steps", 0);
+            solver.setSettings(settings);
+            double start = cpuSeconds();
+            InteriorPointQp::Solution solution = solver.solve(problem);
+            const double first = cpuSeconds() - start;
+            std::vector<double> times;
+            for (int r = 0; r < repeats; ++r)
+            {
+                start = cpuSeconds();
+                solution = solver.solve(problem);
+                times.push_back(cpuSeconds() - start);
+            }
+            std::nth_element(times.begin(), times.begin() + repeats / 2, times.end());
+            const double median = times[repeats / 2];
+            std::printf("| %d | %ld | %ld | %ld | %s | %d | %.6f | %.6f | %.2f | %.2f | %.1f |\n", stages,
+                        static_cast<long>(problem.q.size()), static_cast<long>(problem.b.size()),
+                        static_cast<long>(problem.h.size()), statusName(solution.status).c_str(),
+                        solution.iterations, solution.objective,
+                        2.0 * distance.lpNorm<1>() / ((stages - 1) * dt), 1e3 * first, 1e3 * median,
+                        1e6 * median / stages);
+        }
+        return 0;
+    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    const int repeats = argc > 1 ? std::max(1, std::stoi(argv[1])) : 20;
-    const double dt = 1.0;
-    std::printf(
-        "| K | n | p | m | status | iterations | objective | 2 |D|_1 / ((K-1) dt) | first solve (ms) "
-        "| median solve, cached analysis (ms) | median / K (us) |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
-    for (int stages : {25, 50, 100, 200, 400, 800})
-    {
-        // The distance grows with K so that the bang-off-bang pushes stay inside |u| <= uMax = 1.
-        const Eigen::Vector3d distance = 0.05 * stages * Eigen::Vector3d(1.0, -2.0, 0.5);
-        const InteriorPointQp::Problem problem = fuelProblem(stages, dt, distance, 1.0);
-        InteriorPointQp solver;
-        InteriorPointQp::Settings settings;
-        if (argc > 2)
-            settings.refinementSteps = std::stoi(argv[2]);
-        solver.setSettings(settings);
-        double start = cpuSeconds();
-        InteriorPointQp::Solution solution = solver.solve(problem);
-        const double first = cpuSeconds() - start;
-        std::vector<double> times;
-        for (int r = 0; r < repeats; ++r)
-        {
-            start = cpuSeconds();
-            solution = solver.solve(problem);
-            times.push_back(cpuSeconds() - start);
-        }
-        std::nth_element(times.begin(), times.begin() + repeats / 2, times.end());
-        const double median = times[repeats / 2];
-        std::printf("| %d | %ld | %ld | %ld | %s | %d | %.6f | %.6f | %.2f | %.2f | %.1f |\n", stages,
-                    static_cast<long>(problem.q.size()), static_cast<long>(problem.b.size()),
-                    static_cast<long>(problem.h.size()), statusName(solution.status).c_str(),
-                    solution.iterations, solution.objective, 2.0 * distance.lpNorm<1>() / ((stages - 1) * dt),
-                    1e3 * first, 1e3 * median, 1e6 * median / stages);
-    }
-    return 0;
+    return apps::CommandLine::run("qp-solver-benchmark", [&] { return run(argc, argv); });
 }
