@@ -223,7 +223,8 @@ namespace ompl_formation
         int iteration = 0;
         std::vector<std::unique_ptr<ScpSubproblem>> programs(n);
         std::vector<Eigen::VectorXd> solutions(n);
-        std::vector<double> predicted(n, 0.0), use(n, 0.0);
+        std::vector<double> predicted(n, 0.0);
+        std::vector<std::pair<double, double>> use(n, {0.0, 0.0});
         std::vector<char> moving(n, 0), solved(n, 0), recentlyRejected(n, 0);
         std::vector<double> translation(n), rotation(n);
         std::vector<GradientEntry> gradient;
@@ -430,12 +431,14 @@ namespace ompl_formation
                 {
                     costs[i] = newCost[i];
                     // Grow only after two good steps in a row: a region that just failed is not
-                    // doubled back into the failure.
-                    if (use[i] > 0.9 && !recentlyRejected[i])
-                    {
+                    // doubled back into the failure. A position region much larger than the step
+                    // only widens the screening, so it follows the steps down.
+                    if (use[i].first > 0.9 && !recentlyRejected[i])
                         epsR[i] = std::min(2.0 * epsR[i], 64.0 * trustRegion_);
+                    else if (use[i].first < 0.25)
+                        epsR[i] = std::max(0.5 * epsR[i], 0.25 * trustRegion_);
+                    if (use[i].second > 0.9 && !recentlyRejected[i])
                         epsQ[i] = std::min(2.0 * epsQ[i], 4.0 * attitudeTrustRegion_);
-                    }
                 }
                 else if (rejected[i])
                 {

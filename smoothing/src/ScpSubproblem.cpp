@@ -258,9 +258,9 @@ namespace ompl_formation
         trajectory.at(numSteps_, i_).torque.setZero();
     }
 
-    double ScpSubproblem::regionUse(const Eigen::VectorXd &x) const
+    std::pair<double, double> ScpSubproblem::regionUse(const Eigen::VectorXd &x) const
     {
-        double use = 0.0;
+        double position = 0.0, turn = 0.0;
         for (unsigned int k = 1; k < numSteps_; ++k)
         {
             for (unsigned int point = 0; point < 2; ++point)
@@ -269,10 +269,10 @@ namespace ompl_formation
                     double value = 0.0;
                     for (const auto &[column, coefficient] : controlPoint(k, point, c, 1.0))
                         value += coefficient * x(column);
-                    use = std::max(use, std::abs(value - currentControlPoint(k, point, c)) / positionRegion_);
+                    position = std::max(position, std::abs(value - currentControlPoint(k, point, c)));
                 }
-            use = std::max(use, x.segment<3>(var(k, attitude)).lpNorm<Eigen::Infinity>() / attitudeRegion_);
+            turn = std::max(turn, x.segment<3>(var(k, attitude)).lpNorm<Eigen::Infinity>());
         }
-        return use;
+        return {position / positionRegion_, turn / attitudeRegion_};
     }
 }  // namespace ompl_formation

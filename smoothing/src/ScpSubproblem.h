@@ -62,9 +62,9 @@ namespace ompl_formation
         /** \brief Writes the inputs of solution \a x into spacecraft i of \a trajectory (states not
             propagated). */
         void writeInputs(const Eigen::VectorXd &x, Trajectory &trajectory) const;
-        /** \brief The largest use of the trust region by \a x, as a fraction of it (max over the
-            position control points and attitude changes). */
-        double regionUse(const Eigen::VectorXd &x) const;
+        /** \brief The largest use of the trust regions by \a x, as fractions of them: (position control
+            points, attitude changes). */
+        std::pair<double, double> regionUse(const Eigen::VectorXd &x) const;
 
       private:
         /** Stage layout: r 0, v 3, phi 6, w 9, T 12, M 15, (L1) tT 18, tM 21. */

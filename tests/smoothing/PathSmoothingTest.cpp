@@ -119,9 +119,9 @@ TEST_CASE("PathSmoothing refuses a smoother its registry does not hold", "[smoot
 {
     const FormationSetup setup(smoothing_test::scenario("simple_maneuver"));
     PathSmoothing::Options options;
-    options.smoother = "scp";
+    options.smoother = "sqp";
     CHECK_THROWS_WITH(PathSmoothing(setup, options),
-                      "unknown smoother 'scp': expected one of ipopt, slp, none");
+                      "unknown smoother 'sqp': expected one of ipopt, scp, slp, none");
     options.smoother = "ipopt";
     CHECK_THROWS_WITH(PathSmoothing(setup, options, SmootherRegistry()),
                       "unknown smoother 'ipopt': expected one of none");

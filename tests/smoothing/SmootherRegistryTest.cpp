@@ -9,11 +9,11 @@
 using namespace ompl_formation;
 using Catch::Matchers::Contains;
 
-TEST_CASE("SmootherRegistry::standard holds ipopt and slp, each making its smoother", "[smoothing]")
+TEST_CASE("SmootherRegistry::standard holds ipopt, scp and slp, each making its smoother", "[smoothing]")
 {
     const FormationSetup setup(smoothing_test::scenario("simple_maneuver"));
     const SmootherRegistry &registry = SmootherRegistry::standard();
-    CHECK(registry.names() == std::vector<std::string>{"ipopt", "slp"});
+    CHECK(registry.names() == std::vector<std::string>{"ipopt", "scp", "slp"});
     for (const std::string &name : registry.names())
     {
         INFO(name);
@@ -22,8 +22,9 @@ TEST_CASE("SmootherRegistry::standard holds ipopt and slp, each making its smoot
         CHECK(registry.allocate(name, setup)->getName() == name);
     }
     CHECK_FALSE(registry.has("none"));
-    CHECK_THROWS_WITH(registry.allocate("scp", setup), "unknown smoother 'scp': expected one of ipopt, slp");
-    CHECK_THROWS_AS(registry.description("scp"), std::invalid_argument);
+    CHECK_THROWS_WITH(registry.allocate("sqp", setup),
+                      "unknown smoother 'sqp': expected one of ipopt, scp, slp");
+    CHECK_THROWS_AS(registry.description("sqp"), std::invalid_argument);
 }
 
 TEST_CASE("SmootherRegistry: only a program that owns its process gets Ipopt's retained heap", "[smoothing]")
