@@ -246,6 +246,30 @@ namespace ompl_formation
         return qp;
     }
 
+    Eigen::VectorXd ScpSubproblem::point(const Trajectory &trajectory) const
+    {
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(numVariables_ + static_cast<int>(shortfallPenalty_.size()));
+        for (unsigned int k = 0; k <= numSteps_; ++k)
+        {
+            const SpacecraftSample &s = trajectory.at(k, i_);
+            x.segment<3>(var(k, position)) = s.position;
+            x.segment<3>(var(k, velocity)) = s.velocity;
+            x.segment<3>(var(k, attitude)) =
+                rotationVector(s.attitude * current_.at(k, i_).attitude.conjugate());
+            x.segment<3>(var(k, rate)) = s.rate;
+            if (k == numSteps_)
+                break;
+            x.segment<3>(var(k, force)) = s.force;
+            x.segment<3>(var(k, torque)) = s.torque;
+            if (cost_ == CostType::L1)
+            {
+                x.segment<3>(var(k, forceBound)) = s.force.cwiseAbs();
+                x.segment<3>(var(k, torqueBound)) = s.torque.cwiseAbs();
+            }
+        }
+        return x;
+    }
+
     void ScpSubproblem::writeInputs(const Eigen::VectorXd &x, Trajectory &trajectory) const
     {
         for (unsigned int k = 0; k < numSteps_; ++k)

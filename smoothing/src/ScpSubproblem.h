@@ -57,6 +57,10 @@ namespace ompl_formation
 
         /** \brief The QP (InteriorPointQp's form). */
         InteriorPointQp::Problem problem() const;
+        /** \brief The variables of spacecraft i's motion in \a trajectory (same steps): its states,
+            phi(k) the rotation vector from the current attitude to its attitude, its inputs, with L1
+            their absolute values as bounds; elastic rows' shortfalls 0. */
+        Eigen::VectorXd point(const Trajectory &trajectory) const;
         /** \brief The cost of the current trajectory's spacecraft (the QP's value at no change). */
         double currentCost() const { return currentCost_; }
         /** \brief Writes the inputs of solution \a x into spacecraft i of \a trajectory (states not
