@@ -24,8 +24,9 @@ namespace ompl_formation
         sigma = (mu_aff / mu)^3; the corrector adds the second-order term ds_aff * dz_aff; one step length
         for primal and dual, getSettings().stepFraction of the way to the boundary (capped at 1).
 
-        Start (as in CVXOPT's coneqp): x, y from the KKT system with W = I, s = h - Gx and z = -s, each
-        shifted by (1 + its most negative entry) into the interior when not strictly positive.
+        Start (after CVXOPT's coneqp): x, y from the KKT system with W = I (the least-squares problem
+        min 1/2 x'Px + q'x + 1/2 |Gx - h|^2 s.t. Ax = b), s = h - Gx shifted by 1 - min(s) when not
+        strictly positive, and z = 1 (in the equilibrated problem, whose cost is of order 1).
 
         Scaling: getSettings().equilibrationIterations rounds of Ruiz equilibration of the symmetric KKT
         matrix [P A' G'; A 0 0; G 0 0] (columns and rows divided by the square root of their largest
@@ -47,8 +48,11 @@ namespace ompl_formation
         numerical trouble.
 
         The symbolic analysis (ordering, elimination tree, index maps) is cached in the object and
-        reused by every solve() whose P, A, G have the same dimensions and sparsity patterns; the
-        iterations then allocate nothing but the small outer-index array Eigen's factorize() makes. */
+        reused by every solve() whose P, A, G have the same dimensions and sparsity patterns. Such a
+        solve() allocates its copies of the problem and the Solution, and per iteration only the
+        outer-index array Eigen's factorize() makes (measured: 25 allocations for 16 iterations at
+        K = 100 of qp-solver-benchmark); Eigen's factorization work arrays go to the heap instead of
+        the stack above 16384 KKT rows. */
     class InteriorPointQp
     {
       public:
@@ -167,7 +171,7 @@ namespace ompl_formation
         bool factorize();
         void assemble();
         void solveKkt(const Eigen::VectorXd &rhs, Eigen::VectorXd &solution);
-        void multiplyKkt(const Eigen::VectorXd &u, Eigen::VectorXd &result);
+        void multiplyUnregularized(const Eigen::VectorXd &u, Eigen::VectorXd &result) const;
         void newtonStep(const Eigen::VectorXd &rsz);
         void computeResiduals();
         bool finite() const;
@@ -190,11 +194,12 @@ namespace ompl_formation
         struct Factorization;  // Eigen's SimplicialLDLT, which can be neither copied nor moved
         std::unique_ptr<Factorization> factorization_;
         std::vector<int> perm_, diagPos_, pPos_, aPos_, gwgPos_, gwgRow_, gwgE1_, gwgE2_;
+        Eigen::VectorXd regularizationSign_;  // +1 for x, -1 for y, permuted
         bool analyzed_{false};
         double delta_{0.0};
 
         // Iterates, residuals, directions and work vectors (scaled problem).
-        Eigen::VectorXd x_, y_, z_, s_, dx_, dy_, dz_, ds_, dxAff_, dzAff_, dsAff_, w_;
+        Eigen::VectorXd x_, y_, z_, s_, dx_, dy_, dz_, ds_, dzAff_, dsAff_, w_;
         Eigen::VectorXd px_, ax_, gx_, aty_, gtz_, rd_, rp_, rg_, rsz_;
         Eigen::VectorXd rhs_, sol_, res_, corr_, trial_, permIn_, permOut_, workN_, workP_, workM_, workM2_,
             lastStep_;

@@ -335,6 +335,9 @@ namespace ompl_formation
         perm_.assign(size, 0);
         for (int k = 0; k < size; ++k)
             perm_[inverse.indices()[k]] = k;  // the ordering eliminates old index indices()[k] k-th
+        regularizationSign_.resize(size);
+        for (int i = 0; i < size; ++i)
+            regularizationSign_[perm_[i]] = i < n ? 1.0 : -1.0;
 
         // The upper triangle in the new order, assembled in place each iteration.
         triplets.clear();
@@ -437,53 +440,61 @@ namespace ompl_formation
         return false;
     }
 
-    void InteriorPointQp::multiplyKkt(const Eigen::VectorXd &u, Eigen::VectorXd &result)
+    void InteriorPointQp::multiplyUnregularized(const Eigen::VectorXd &u, Eigen::VectorXd &result) const
     {
-        // [P + G'WG, A'; A, 0] u, without the regularization.
-        const Eigen::Index n = q_.size();
-        result.setZero();
-        multiplyAdd(P_, u.data(), result.data());
-        multiplyTransposedAdd(A_, u.data() + n, result.data());
-        multiplyAdd(A_, u.data(), result.data() + n);
-        multiply(G_, u.head(n), workM2_);
-        workM2_.array() *= w_.array();
-        multiplyTransposedAdd(G_, workM2_.data(), result.data());
+        // kkt_ holds the upper triangle of K + delta_ diag(I, -I) in the permuted order.
+        const int *outer = kkt_.outerIndexPtr();
+        const int *inner = kkt_.innerIndexPtr();
+        const double *value = kkt_.valuePtr();
+        result = -delta_ * regularizationSign_.cwiseProduct(u);
+        for (Eigen::Index j = 0; j < kkt_.outerSize(); ++j)
+        {
+            const double uj = u[j];
+            double sum = 0.0;
+            for (int e = outer[j]; e < outer[j + 1]; ++e)
+            {
+                const int i = inner[e];
+                result[i] += value[e] * uj;
+                if (i != j)
+                    sum += value[e] * u[i];
+            }
+            result[j] += sum;
+        }
     }
 
     void InteriorPointQp::solveKkt(const Eigen::VectorXd &rhs, Eigen::VectorXd &solution)
     {
+        // Everything in the permuted order; refinement against the unregularized matrix.
         const Eigen::Index size = rhs.size();
         for (Eigen::Index i = 0; i < size; ++i)
             permIn_[perm_[i]] = rhs[i];
         permOut_ = factorization_->ldlt.solve(permIn_);
+        if (settings_.refinementSteps > 0)
+        {
+            multiplyUnregularized(permOut_, res_);
+            res_ = permIn_ - res_;
+            double residual = infNorm(res_);
+            // Refine until the residual is at rounding level or stops halving (each step costs a solve).
+            const double floor = 1e-12 * (1.0 + infNorm(permIn_));
+            for (int step = 0; step < settings_.refinementSteps && residual > floor; ++step)
+            {
+                trial_ = factorization_->ldlt.solve(res_);
+                trial_ += permOut_;
+                multiplyUnregularized(trial_, corr_);
+                corr_ = permIn_ - corr_;
+                const double trialResidual = infNorm(corr_);
+                if (!(trialResidual < residual))
+                    break;  // the unregularized matrix may be singular: keep the best solution
+                permOut_.swap(trial_);
+                res_.swap(corr_);
+                const bool stalled = trialResidual > 0.5 * residual;
+                residual = trialResidual;
+                if (stalled)
+                    break;
+            }
+        }
         for (Eigen::Index i = 0; i < size; ++i)
             solution[i] = permOut_[perm_[i]];
-        if (settings_.refinementSteps == 0)
-            return;
-        multiplyKkt(solution, res_);
-        res_ = rhs - res_;
-        double residual = infNorm(res_);
-        // Refine until the residual is at rounding level or stops halving (each step costs a solve).
-        const double floor = 1e-12 * (1.0 + infNorm(rhs));
-        for (int step = 0; step < settings_.refinementSteps && residual > floor; ++step)
-        {
-            for (Eigen::Index i = 0; i < size; ++i)
-                permIn_[perm_[i]] = res_[i];
-            permOut_ = factorization_->ldlt.solve(permIn_);
-            for (Eigen::Index i = 0; i < size; ++i)
-                trial_[i] = solution[i] + permOut_[perm_[i]];
-            multiplyKkt(trial_, corr_);
-            corr_ = rhs - corr_;
-            const double trialResidual = infNorm(corr_);
-            if (!(trialResidual < residual))
-                break;  // the unregularized matrix may be singular: keep the best solution
-            solution.swap(trial_);
-            res_.swap(corr_);
-            const bool stalled = trialResidual > 0.5 * residual;
-            residual = trialResidual;
-            if (stalled)
-                break;
-        }
     }
 
     void InteriorPointQp::newtonStep(const Eigen::VectorXd &rsz)
@@ -548,7 +559,7 @@ namespace ompl_formation
         if (!analyzed_ || !sameStructure())
             analyze();
         const Eigen::Index n = q_.size(), p = b_.size(), m = h_.size(), size = n + p;
-        for (Eigen::VectorXd *v : {&x_, &dx_, &dxAff_, &px_, &aty_, &gtz_, &rd_, &workN_, &lastStep_})
+        for (Eigen::VectorXd *v : {&x_, &dx_, &px_, &aty_, &gtz_, &rd_, &workN_, &lastStep_})
             v->setZero(n);
         for (Eigen::VectorXd *v : {&y_, &dy_, &ax_, &rp_, &workP_})
             v->setZero(p);
@@ -576,11 +587,13 @@ namespace ompl_formation
             multiply(G_, x_, gx_);
             s_ = h_ - gx_;
             z_ = -s_;
-            const double minS = s_.minCoeff(), minZ = z_.minCoeff();
+            // z = 1 rather than coneqp's shifted Gx - h: rows far from binding (large s) would
+            // otherwise start with z ~ s, and the equilibrated cost is of order 1 (fewer iterations
+            // on qp-solver-benchmark's problems, 16-20 instead of 16-23).
+            const double minS = s_.minCoeff();
             if (minS <= 0.0)
                 s_.array() += 1.0 - minS;
-            if (minZ <= 0.0)
-                z_.array() += 1.0 - minZ;
+            z_.setOnes();
         }
 
         const double tolerance = settings_.tolerance, eps = settings_.infeasibilityTolerance;

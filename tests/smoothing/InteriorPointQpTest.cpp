@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
 using namespace ompl_formation;
@@ -191,6 +192,21 @@ TEST_CASE("InteriorPointQp projects a point on a half-space", "[smoothing][qp]")
     REQUIRE(solution.status == Status::Solved);
     CHECK((solution.x - c).lpNorm<Eigen::Infinity>() < 1e-7);
     CHECK(solution.z[0] == Approx(0.0).margin(1e-7));
+
+    // Another pattern (a second row x1 <= 0) on the same object, then copies and moves of it.
+    problem.G = sparse(2, 3, {{0, 0, 1.0}, {0, 1, 2.0}, {0, 2, 2.0}, {1, 0, 1.0}});
+    problem.h = vector({20.0, 0.0});
+    InteriorPointQp copy(solver);
+    for (InteriorPointQp *each : {&solver, &copy})
+    {
+        solution = each->solve(problem);
+        REQUIRE(solution.status == Status::Solved);
+        CHECK((solution.x - vector({0.0, 3.0, 3.0})).lpNorm<Eigen::Infinity>() < 1e-7);
+        CHECK(solution.z[1] == Approx(3.0).margin(1e-7));
+    }
+    InteriorPointQp moved(std::move(copy));
+    CHECK(moved.solve(problem).status == Status::Solved);
+    CHECK(moved.getSettings().tolerance == 1e-10);
 }
 
 TEST_CASE("InteriorPointQp solves equality-constrained least squares (m = 0)", "[smoothing][qp]")
