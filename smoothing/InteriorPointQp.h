@@ -108,8 +108,8 @@ namespace ompl_formation
             /** \brief Static regularization delta of the KKT matrix (+delta on the x block, -delta on
                 the y block), in the equilibrated problem; default 1e-9. */
             double regularization{1e-9};
-            /** \brief Iterative refinement steps per KKT solve against the unregularized matrix;
-                default 3. */
+            /** \brief Most iterative refinement steps per KKT solve against the unregularized matrix
+                (the start and the corrector; the predictor is not refined); default 3. */
             int refinementSteps{3};
             /** \brief Fraction of the step to the boundary of s, z >= 0 that is taken, in (0, 1);
                 default 0.99. */
@@ -170,9 +170,9 @@ namespace ompl_formation
         void analyze();
         bool factorize();
         void assemble();
-        void solveKkt(const Eigen::VectorXd &rhs, Eigen::VectorXd &solution);
+        void solveKkt(const Eigen::VectorXd &rhs, Eigen::VectorXd &solution, int refinementSteps);
         void multiplyUnregularized(const Eigen::VectorXd &u, Eigen::VectorXd &result) const;
-        void newtonStep(const Eigen::VectorXd &rsz);
+        void newtonStep(const Eigen::VectorXd &rsz, int refinementSteps);
         void computeResiduals();
         bool finite() const;
         Solution makeSolution(Status status, int iterations);

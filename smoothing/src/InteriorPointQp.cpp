@@ -462,21 +462,21 @@ namespace ompl_formation
         }
     }
 
-    void InteriorPointQp::solveKkt(const Eigen::VectorXd &rhs, Eigen::VectorXd &solution)
+    void InteriorPointQp::solveKkt(const Eigen::VectorXd &rhs, Eigen::VectorXd &solution, int refinementSteps)
     {
         // Everything in the permuted order; refinement against the unregularized matrix.
         const Eigen::Index size = rhs.size();
         for (Eigen::Index i = 0; i < size; ++i)
             permIn_[perm_[i]] = rhs[i];
         permOut_ = factorization_->ldlt.solve(permIn_);
-        if (settings_.refinementSteps > 0)
+        if (refinementSteps > 0)
         {
             multiplyUnregularized(permOut_, res_);
             res_ = permIn_ - res_;
             double residual = infNorm(res_);
             // Refine until the residual is at rounding level or stops halving (each step costs a solve).
             const double floor = 1e-12 * (1.0 + infNorm(permIn_));
-            for (int step = 0; step < settings_.refinementSteps && residual > floor; ++step)
+            for (int step = 0; step < refinementSteps && residual > floor; ++step)
             {
                 trial_ = factorization_->ldlt.solve(res_);
                 trial_ += permOut_;
@@ -497,7 +497,7 @@ namespace ompl_formation
             solution[i] = permOut_[perm_[i]];
     }
 
-    void InteriorPointQp::newtonStep(const Eigen::VectorXd &rsz)
+    void InteriorPointQp::newtonStep(const Eigen::VectorXd &rsz, int refinementSteps)
     {
         // Eliminating ds = -(rsz + s dz) / z and dz = W (G dx + rg - rsz / z) from the Newton system
         // P dx + A'dy + G'dz = -rd, A dx = -rp, G dx + ds = -rg, Z ds + S dz = -rsz.
@@ -506,7 +506,7 @@ namespace ompl_formation
         multiplyTransposed(G_, workM_, workN_);
         rhs_.head(n) = -rd_ - workN_;
         rhs_.tail(b_.size()) = -rp_;
-        solveKkt(rhs_, sol_);
+        solveKkt(rhs_, sol_, refinementSteps);
         dx_ = sol_.head(n);
         dy_ = sol_.tail(b_.size());
         multiply(G_, dx_, dz_);
@@ -579,7 +579,7 @@ namespace ompl_formation
         multiplyTransposed(G_, h_, workN_);
         rhs_.head(n) = workN_ - q_;
         rhs_.tail(p) = b_;
-        solveKkt(rhs_, sol_);
+        solveKkt(rhs_, sol_, settings_.refinementSteps);
         x_ = sol_.head(n);
         y_ = sol_.tail(p);
         if (m > 0)
@@ -645,12 +645,12 @@ namespace ompl_formation
                 return makeSolution(Status::NumericalFailure, iteration);
             double alpha = 1.0;
             if (m == 0)
-                newtonStep(rsz_);
+                newtonStep(rsz_, settings_.refinementSteps);
             else
             {
                 // Predictor (affine scaling), then Mehrotra's centering and second-order corrector.
                 rsz_ = s_.cwiseProduct(z_);
-                newtonStep(rsz_);
+                newtonStep(rsz_, 0);  // only sigma and the corrector term use it: no refinement
                 const double alphaAff = std::min({1.0, stepToBoundary(s_, ds_), stepToBoundary(z_, dz_)});
                 const double mu = s_.dot(z_) / static_cast<double>(m);
                 const double muAff = (s_ + alphaAff * ds_).dot(z_ + alphaAff * dz_) / static_cast<double>(m);
@@ -659,7 +659,7 @@ namespace ompl_formation
                 dzAff_ = dz_;
                 rsz_ = s_.cwiseProduct(z_) + dsAff_.cwiseProduct(dzAff_);
                 rsz_.array() -= sigma * mu;
-                newtonStep(rsz_);
+                newtonStep(rsz_, settings_.refinementSteps);
                 alpha = std::min(
                     1.0, settings_.stepFraction * std::min(stepToBoundary(s_, ds_), stepToBoundary(z_, dz_)));
             }
