@@ -43,9 +43,14 @@ namespace ompl_formation
           |A'y + G'z| <= eps t;
         - DualInfeasible (an improving ray d, the last step alpha dx): q'd = -t < 0 and |Pd|, |Ad|,
           max(Gd, 0) <= eps t.
-        Otherwise IterationLimit after maxIterations; NumericalFailure when the factorization fails even
-        with 100 and 10^4 times the regularization, or an iterate is not finite. Never throws on
-        numerical trouble.
+        Neither fires on a well-posed problem: if Ax0 = b, Gx0 <= h then t <= |x0|_1 |A'y + G'z|, so the
+        first needs |x0|_1 > 1 / eps; if an optimum x* has multipliers y*, z* then t <= |x*|_1 |Pd| +
+        |y*|_1 |Ad| + |z*|_1 max(Gd, 0), so the second needs |(x*, y*, z*)|_1 > 1 / eps (equilibrated
+        units).
+        Otherwise IterationLimit after maxIterations; NumericalFailure when the factorization fails (a
+        zero pivot, or not n positive ones) even with the regularization raised to
+        r = max(100 delta, 1e-13 max|K_ii|, 1e-12), 100 r and 10^4 r, or an iterate is not finite. Never
+       throws on numerical trouble.
 
         The symbolic analysis (ordering, elimination tree, index maps) is cached in the object and
         reused by every solve() whose P, A, G have the same dimensions and sparsity patterns. Such a
