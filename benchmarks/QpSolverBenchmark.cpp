@@ -4,14 +4,16 @@
 // (inputs held over the step), x_0 = 0 and x_K = (D, 0) fixed, |u| <= uMax, and a few half-spaces
 // n'r_k <= 1000 that never bind (the "many inactive rows" of the smoother's subproblems). The optimum is
 // 2 |D|_1 / ((K-1) dt) (smoothing/SmoothingCost.h, lowerBound), printed next to the solver's.
-// Not a test: it times. Usage: qp-solver-benchmark [repeats (default 20) [refinement steps (default: the
-// solver's)]]
+// A second table solves K = 50 with its rows and columns scaled by random powers of ten, with and
+// without the solver's Ruiz equilibration. Not a test: it times. Usage: qp-solver-benchmark [repeats (default
+// 20) [refinement steps (default: the solver's)]]
 #include "ompl_formation/smoothing/InteriorPointQp.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -131,6 +133,44 @@ int main(int argc, char **argv)
                     static_cast<long>(problem.h.size()), statusName(solution.status).c_str(),
                     solution.iterations, solution.objective, 2.0 * distance.lpNorm<1>() / ((stages - 1) * dt),
                     1e3 * first, 1e3 * median, 1e6 * median / stages);
+    }
+
+    // Rows and columns scaled by 10^U(-spread, spread): x = diag(c) x', rows of A and G times r.
+    std::printf("\n| spread | equilibration rounds | status | iterations | objective | optimum |\n");
+    std::printf("|---|---|---|---|---|---|\n");
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> exponent(-1.0, 1.0);
+    const int stages = 50;
+    const Eigen::Vector3d distance = 0.05 * stages * Eigen::Vector3d(1.0, -2.0, 0.5);
+    const InteriorPointQp::Problem base = fuelProblem(stages, dt, distance, 1.0);
+    for (double spread : {0.0, 1.0, 2.0, 3.0})
+    {
+        auto powers = [&](Eigen::Index size)
+        {
+            Eigen::VectorXd v(size);
+            for (Eigen::Index i = 0; i < size; ++i)
+                v[i] = std::pow(10.0, spread * exponent(random));
+            return v;
+        };
+        const Eigen::VectorXd cols = powers(base.q.size()), rowsA = powers(base.b.size()),
+                              rowsG = powers(base.h.size());
+        InteriorPointQp::Problem scaled = base;
+        scaled.q = cols.cwiseProduct(base.q);
+        scaled.A = rowsA.asDiagonal() * base.A * cols.asDiagonal();
+        scaled.b = rowsA.cwiseProduct(base.b);
+        scaled.G = rowsG.asDiagonal() * base.G * cols.asDiagonal();
+        scaled.h = rowsG.cwiseProduct(base.h);
+        for (int rounds : {0, 10})
+        {
+            InteriorPointQp solver;
+            InteriorPointQp::Settings settings;
+            settings.equilibrationIterations = rounds;
+            solver.setSettings(settings);
+            const InteriorPointQp::Solution solution = solver.solve(scaled);
+            std::printf("| 1e%.0f | %d | %s | %d | %.8g | %.8g |\n", spread, rounds,
+                        statusName(solution.status).c_str(), solution.iterations, solution.objective,
+                        2.0 * distance.lpNorm<1>() / ((stages - 1) * dt));
+        }
     }
     return 0;
 }
