@@ -7,9 +7,14 @@ formation_add_module(smoothing
   src/HeldInputDynamics.cpp
   src/InteriorPointQp.cpp
   src/IpoptSmoother.cpp
+  src/PathSmoothing.cpp
+  src/PathWriter.cpp
   src/ProgramLp.cpp
   src/SlpSmoother.cpp
+  src/ScpSmoother.cpp
+  src/ScpSubproblem.cpp
   src/Smoother.cpp
+  src/SmootherRegistry.cpp
   src/SmoothingProgram.cpp
   src/IpoptSmoothingNlp.cpp
   src/StepInputs.cpp

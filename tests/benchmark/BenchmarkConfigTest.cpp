@@ -2,6 +2,8 @@
 #include "benchmark/BenchmarkConfig.h"
 #include "ompl_formation/common/ScenarioError.h"
 
+#include "../common/ScenarioErrorOf.h"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -12,18 +14,11 @@ using ompl_formation::apps::BenchmarkConfig;
 
 namespace
 {
-    /** The message of the error that parsing \a text as "dir/x.cfg" raises ("" if none). */
+    /** The message of the error that parsing \a text as "dir/x.cfg" raises. */
     std::string errorOf(const std::string &text)
     {
-        try
-        {
-            BenchmarkConfig::parse(text, "dir/x.cfg");
-        }
-        catch (const ScenarioError &e)
-        {
-            return e.what();
-        }
-        return "";
+        return ompl_formation::test::scenarioErrorOf([&] { BenchmarkConfig::parse(text, "dir/x.cfg"); },
+                                                     text);
     }
 
     const std::string head = "[problem]\nscenario = s.yaml\n[planner]\nconnectorrrt=\n";
@@ -155,7 +150,7 @@ TEST_CASE("limits and places a config cannot have")
     CHECK_THAT(
         errorOf(head + "[benchmark]\ntime_limit = 1e10\n"),
         Catch::StartsWith("dir/x.cfg:6: field 'benchmark.time_limit'") && Catch::Contains("at most 86400"));
-    CHECK(errorOf(head + "[benchmark]\ntime_limit = 86400\n").empty());
+    CHECK_NOTHROW(BenchmarkConfig::parse(head + "[benchmark]\ntime_limit = 86400\n", "dir/x.cfg"));
     CHECK_THAT(errorOf(head + "[benchmark]\noutput = x.log\n"),
                Catch::StartsWith("dir/x.cfg:6: field 'benchmark.output'") && Catch::Contains("directory"));
     CHECK_THAT(errorOf(head + "problem.sampler = magic\n"),
