@@ -24,8 +24,9 @@ namespace ompl_formation
         sigma = (mu_aff / mu)^3; the corrector adds the second-order term ds_aff * dz_aff; one step length
         for primal and dual, getSettings().stepFraction of the way to the boundary (capped at 1).
 
-        Start (as in CVXOPT's coneqp): x, y from the KKT system with W = I, s = h - Gx and z = -s, each
-        shifted by (1 + its most negative entry) into the interior when not strictly positive.
+        Start (after CVXOPT's coneqp): x, y from the KKT system with W = I (the least-squares problem
+        min 1/2 x'Px + q'x + 1/2 |Gx - h|^2 s.t. Ax = b), s = h - Gx shifted by 1 - min(s) when not
+        strictly positive, and z = 1 (in the equilibrated problem, whose cost is of order 1).
 
         Scaling: getSettings().equilibrationIterations rounds of Ruiz equilibration of the symmetric KKT
         matrix [P A' G'; A 0 0; G 0 0] (columns and rows divided by the square root of their largest
@@ -42,13 +43,21 @@ namespace ompl_formation
           |A'y + G'z| <= eps t;
         - DualInfeasible (an improving ray d, the last step alpha dx): q'd = -t < 0 and |Pd|, |Ad|,
           max(Gd, 0) <= eps t.
-        Otherwise IterationLimit after maxIterations; NumericalFailure when the factorization fails even
-        with 100 and 10^4 times the regularization, or an iterate is not finite. Never throws on
-        numerical trouble.
+        Neither fires on a well-posed problem: if Ax0 = b, Gx0 <= h then t <= |x0|_1 |A'y + G'z|, so the
+        first needs |x0|_1 > 1 / eps; if an optimum x* has multipliers y*, z* then t <= |x*|_1 |Pd| +
+        |y*|_1 |Ad| + |z*|_1 max(Gd, 0), so the second needs |(x*, y*, z*)|_1 > 1 / eps (equilibrated
+        units).
+        Otherwise IterationLimit after maxIterations; NumericalFailure when the factorization fails (a
+        zero pivot, or not n positive ones) even with the regularization raised to
+        r = max(100 delta, 1e-13 max|K_ii|, 1e-12), 100 r and 10^4 r, or an iterate is not finite. Never
+       throws on numerical trouble.
 
         The symbolic analysis (ordering, elimination tree, index maps) is cached in the object and
-        reused by every solve() whose P, A, G have the same dimensions and sparsity patterns; the
-        iterations then allocate nothing but the small outer-index array Eigen's factorize() makes. */
+        reused by every solve() whose P, A, G have the same dimensions and sparsity patterns. Such a
+        solve() allocates its copies of the problem and the Solution, and per iteration only the
+        outer-index array Eigen's factorize() makes (measured: 25 allocations for 16 iterations at
+        K = 100 of qp-solver-benchmark); Eigen's factorization work arrays go to the heap instead of
+        the stack above 16384 KKT rows. */
     class InteriorPointQp
     {
       public:
@@ -104,8 +113,8 @@ namespace ompl_formation
             /** \brief Static regularization delta of the KKT matrix (+delta on the x block, -delta on
                 the y block), in the equilibrated problem; default 1e-9. */
             double regularization{1e-9};
-            /** \brief Iterative refinement steps per KKT solve against the unregularized matrix;
-                default 3. */
+            /** \brief Most iterative refinement steps per KKT solve against the unregularized matrix
+                (the start and the corrector; the predictor is not refined); default 3. */
             int refinementSteps{3};
             /** \brief Fraction of the step to the boundary of s, z >= 0 that is taken, in (0, 1);
                 default 0.99. */
@@ -166,9 +175,9 @@ namespace ompl_formation
         void analyze();
         bool factorize();
         void assemble();
-        void solveKkt(const Eigen::VectorXd &rhs, Eigen::VectorXd &solution);
-        void multiplyKkt(const Eigen::VectorXd &u, Eigen::VectorXd &result);
-        void newtonStep(const Eigen::VectorXd &rsz);
+        void solveKkt(const Eigen::VectorXd &rhs, Eigen::VectorXd &solution, int refinementSteps);
+        void multiplyUnregularized(const Eigen::VectorXd &u, Eigen::VectorXd &result) const;
+        void newtonStep(const Eigen::VectorXd &rsz, int refinementSteps);
         void computeResiduals();
         bool finite() const;
         Solution makeSolution(Status status, int iterations);
@@ -190,11 +199,12 @@ namespace ompl_formation
         struct Factorization;  // Eigen's SimplicialLDLT, which can be neither copied nor moved
         std::unique_ptr<Factorization> factorization_;
         std::vector<int> perm_, diagPos_, pPos_, aPos_, gwgPos_, gwgRow_, gwgE1_, gwgE2_;
+        Eigen::VectorXd regularizationSign_;  // +1 for x, -1 for y, permuted
         bool analyzed_{false};
         double delta_{0.0};
 
         // Iterates, residuals, directions and work vectors (scaled problem).
-        Eigen::VectorXd x_, y_, z_, s_, dx_, dy_, dz_, ds_, dxAff_, dzAff_, dsAff_, w_;
+        Eigen::VectorXd x_, y_, z_, s_, dx_, dy_, dz_, ds_, dzAff_, dsAff_, w_;
         Eigen::VectorXd px_, ax_, gx_, aty_, gtz_, rd_, rp_, rg_, rsz_;
         Eigen::VectorXd rhs_, sol_, res_, corr_, trial_, permIn_, permOut_, workN_, workP_, workM_, workM2_,
             lastStep_;
