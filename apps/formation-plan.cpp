@@ -61,10 +61,12 @@ namespace
             planners += (planners.empty() ? "" : "|") + n;
         for (const auto &n : SmootherRegistry::standard().names())
             smoothers += n + "|";
-        smoothers += PathSmoothing::none;
+        smoothers += PathSmoothing::none + "|" + PathSmoothing::automatic;
         const std::string plannerHelp = "geometric planner: " + planners;
         const std::string smootherHelp =
-            smoothers + ": smooth the plan into a trajectory (formations; none writes the plan's own)";
+            smoothers +
+            ": smooth the plan into a trajectory (formations; none writes the plan's own; auto: "
+            "scp under zoh above 8 spacecraft, else ipopt)";
         auto add = visible.add_options();
         add("help,h", "print this help and exit");
         add("planner", po::value(&o.planner)->default_value(o.planner), plannerHelp.c_str());
@@ -116,7 +118,8 @@ namespace
             return text.str();
         };
         const auto bad = [&line](const std::string &message) { return line.usageError(message); };
-        if (smoother != PathSmoothing::none && !SmootherRegistry::standard().has(smoother))
+        if (smoother != PathSmoothing::none && smoother != PathSmoothing::automatic &&
+            !SmootherRegistry::standard().has(smoother))
             return bad("--smoother expects " + smoothers + ", got '" + smoother + "'");
         o.smoothing.smoother = smoother;
         if (cost != "l1" && cost != "quadratic")
@@ -272,7 +275,7 @@ namespace
                 if (result.feasible)
                 {
                     TrajectoryWriter(*formation)
-                        .write(staging, result.trajectory, &result, o.smoothing.smoother);
+                        .write(staging, result.trajectory, &result, smoothing->getSmoother());
                     trajectoryWritten = true;
                 }
                 else

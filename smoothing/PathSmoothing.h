@@ -33,12 +33,18 @@ namespace ompl_formation
       public:
         /** \brief The choice of no smoother ("none"). */
         static const std::string none;
+        /** \brief The choice by the problem ("auto", the default): ScpSmoother ("scp") under the zoh
+            model where IpoptSmoother would split the problem per spacecraft (more than its joint limit,
+            8 spacecraft, IpoptSmoother::decompositionFor()): there scp is faster on every formation
+            scenario and as cheap or cheaper (docs/smoothing.md, "scp against ipopt"); IpoptSmoother
+            ("ipopt") otherwise, and whenever a decomposition is asked for. */
+        static const std::string automatic;
 
         /** \brief What to run. */
         struct Options
         {
-            /** \brief A name of the registry, or none; default "ipopt". */
-            std::string smoother{"ipopt"};
+            /** \brief A name of the registry, none, or automatic; default automatic. */
+            std::string smoother{"auto"};
             /** \brief The cost minimized (and the velocity profile of the start); default L1 (Eq. 2.30). */
             CostType cost{CostType::L1};
             /** \brief The smoother's decomposition; default Automatic (its own choice by size and model). */
@@ -51,10 +57,14 @@ namespace ompl_formation
         using Log = std::function<void(const std::string &line)>;
 
         /** \brief Smoothing of paths of \a setup with \a options, the smoothers of \a registry (both must
-            outlive this object). \throws std::invalid_argument naming the accepted names if
-            options.smoother is neither a name of \a registry nor none. */
+            outlive this object); automatic is resolved here (getSmoother()). \throws
+            std::invalid_argument naming the accepted names if options.smoother is neither a name of
+            \a registry, none nor automatic. */
         PathSmoothing(const FormationSetup &setup, Options options,
                       const SmootherRegistry &registry = SmootherRegistry::standard());
+
+        /** \brief The smoother run (automatic resolved), or none. */
+        const std::string &getSmoother() const { return options_.smoother; }
 
         /** \brief Where progress lines go; default nowhere. */
         void setLog(Log log) { log_ = std::move(log); }

@@ -1,5 +1,7 @@
 #include "ompl_formation/smoothing/PathSmoothing.h"
 
+#include "ompl_formation/smoothing/IpoptSmoother.h"
+
 #include "ompl_formation/smoothing/SmoothingCost.h"
 #include "ompl_formation/smoothing/TimeParameterization.h"
 #include "ompl_formation/smoothing/TrajectoryVerifier.h"
@@ -12,18 +14,31 @@
 namespace ompl_formation
 {
     const std::string PathSmoothing::none = "none";
+    const std::string PathSmoothing::automatic = "auto";
 
     PathSmoothing::PathSmoothing(const FormationSetup &setup, Options options,
                                  const SmootherRegistry &registry)
         : setup_(setup), options_(std::move(options)), registry_(registry)
     {
+        if (options_.smoother == automatic)
+        {
+            const Scenario &scenario = setup.getScenario();
+            const bool split =
+                IpoptSmoother(setup).decompositionFor(static_cast<unsigned int>(scenario.spacecraft.size()),
+                                                      scenario.dynamics) != Decomposition::Joint;
+            options_.smoother = scenario.dynamics == Scenario::Dynamics::Zoh && split &&
+                                        options_.decomposition == Decomposition::Automatic &&
+                                        registry_.has("scp")
+                                    ? "scp"
+                                    : "ipopt";
+        }
         if (options_.smoother != none && !registry_.has(options_.smoother))
         {
             std::string known;
             for (const std::string &name : registry_.names())
                 known += name + ", ";
             throw std::invalid_argument("unknown smoother '" + options_.smoother + "': expected one of " +
-                                        known + none);
+                                        known + none + ", " + automatic);
         }
     }
 

@@ -121,8 +121,27 @@ TEST_CASE("PathSmoothing refuses a smoother its registry does not hold", "[smoot
     PathSmoothing::Options options;
     options.smoother = "sqp";
     CHECK_THROWS_WITH(PathSmoothing(setup, options),
-                      "unknown smoother 'sqp': expected one of ipopt, scp, slp, none");
+                      "unknown smoother 'sqp': expected one of ipopt, scp, slp, none, auto");
     options.smoother = "ipopt";
     CHECK_THROWS_WITH(PathSmoothing(setup, options, SmootherRegistry()),
-                      "unknown smoother 'ipopt': expected one of none");
+                      "unknown smoother 'ipopt': expected one of none, auto");
+}
+
+TEST_CASE("PathSmoothing: auto is scp where Ipopt would split the zoh problem, else ipopt", "[smoothing]")
+{
+    // IpoptSmoother runs jointly up to 8 spacecraft under zoh (decompositionFor) and sweeps above.
+    PathSmoothing::Options options;
+    REQUIRE(options.smoother == PathSmoothing::automatic);
+    CHECK(PathSmoothing(FormationSetup(smoothing_test::scenario("simple_maneuver")), options).getSmoother() ==
+          "ipopt");
+    CHECK(PathSmoothing(FormationSetup(smoothing_test::scenario("crossing_8")), options).getSmoother() ==
+          "ipopt");
+    CHECK(PathSmoothing(FormationSetup(smoothing_test::scenario("crossing_16")), options).getSmoother() ==
+          "scp");
+    CHECK(PathSmoothing(FormationSetup(smoothing_test::scenario("crossing_16", Scenario::Dynamics::Euler)),
+                        options)
+              .getSmoother() == "ipopt");
+    options.decomposition = Decomposition::PerSpacecraft;
+    CHECK(PathSmoothing(FormationSetup(smoothing_test::scenario("crossing_16")), options).getSmoother() ==
+          "ipopt");
 }
