@@ -4,6 +4,7 @@ formation_add_module(planners
   src/CountingGoalState.cpp
   src/CountingStateSampler.cpp
   src/DirectConnector.cpp
+  src/GramCholesky.cpp
   src/LocalConnector.cpp
   src/ParamRange.cpp
   src/PlannerRegistry.cpp

@@ -1,6 +1,7 @@
 #ifndef OMPL_FORMATION_PLANNERS_POLYTOPE_PROJECTION_
 #define OMPL_FORMATION_PLANNERS_POLYTOPE_PROJECTION_
 
+#include "ompl_formation/planners/GramCholesky.h"
 #include "ompl_formation/spaces/ConstraintModel.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -57,6 +58,13 @@ namespace ompl_formation
         void setDenseLimit(unsigned int rows) { denseLimit_ = rows; }
         /** \brief See setDenseLimit(). */
         unsigned int getDenseLimit() const { return denseLimit_; }
+
+        /** \brief Largest passive set of a block above the dense limit whose A_P A_P^T is kept as one
+            GramCholesky factor updated in place per change (rows, default 2048: a 32 MB triangle);
+            0 or a larger passive set: the grouped sparse factorizations. */
+        void setFactorLimit(std::size_t rows) { factorLimit_ = rows; }
+        /** \brief See setFactorLimit(). */
+        std::size_t getFactorLimit() const { return factorLimit_; }
 
         /** \brief Projects \a p onto the intersection of \a halfSpaces into \a y; returns the number of
             active-set changes. An empty intersection gives the least-squares compromise of the
@@ -119,7 +127,18 @@ namespace ompl_formation
         void solvePassive(const Block &block, const std::vector<bool> &passive, double regularization,
                           Eigen::VectorXd &z);
 
+        /** \brief solvePassive() through factor_, updated to the \a passive rows; false (and
+            useFactor_ off for the rest of the block) when they exceed factorLimit_. */
+        bool solveFactored(const Block &block, const std::vector<bool> &passive, double regularization,
+                           Eigen::VectorXd &z);
+
         double tolerance_{1e-12};
+        std::size_t factorLimit_{2048};
+        bool useFactor_{false};
+        GramCholesky factor_;
+        /** \brief The block's rows in factor_ in its order, and each row's position there (or none). */
+        std::vector<std::size_t> factorRows_, positionOf_;
+        Eigen::MatrixXd cross_, gram_;
         unsigned int denseLimit_{96};
         std::size_t blockCount_{0}, largestBlock_{0};
         std::vector<Block> blocks_;

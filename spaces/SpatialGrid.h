@@ -40,10 +40,12 @@ namespace ompl_formation
         double getCellSize() const { return cell_; }
 
       private:
-        /** \brief One box entered in one cell. */
+        /** \brief One box entered in one cell; \a key numbers the cells in (x, y, z) order when the
+            grid's cell ranges allow (one integer comparison per sort step instead of four). */
         struct Entry
         {
             std::int64_t x, y, z;
+            std::uint64_t key;
             unsigned int box;
             bool operator<(const Entry &o) const
             {

@@ -14,6 +14,8 @@ namespace ompl_formation
     {
         /** Smallest passive group whose minimizer is kept for reuse within a block. */
         constexpr std::size_t memoMinimum = 8;
+        /** Fresh factors of more rows than this start from a sparse factorization. */
+        constexpr std::size_t sparseStart = 32;
     }  // namespace
 
     void PolytopeProjection::Groups::reset(std::size_t n)
@@ -96,6 +98,8 @@ namespace ompl_formation
         // H_PP = A_P A_P^T per coordinate (memory: the products of passive rows that share a
         // coordinate); work proportional to the passive rows' entries, not the block's.
         const std::size_t s = block.rows.size();
+        if (useFactor_ && solveFactored(block, passive, regularization, z))
+            return;
         if (passiveColumns_.size() < block.coordinates)
             passiveColumns_.resize(block.coordinates);
         touched_.clear();
@@ -198,6 +202,101 @@ namespace ompl_formation
         }
     }
 
+    bool PolytopeProjection::solveFactored(const Block &block, const std::vector<bool> &passive,
+                                           double regularization, Eigen::VectorXd &z)
+    {
+        constexpr std::size_t absent = std::numeric_limits<std::size_t>::max();
+        const std::size_t s = block.rows.size();
+        const std::size_t count = static_cast<std::size_t>(std::count(passive.begin(), passive.end(), true));
+        if (count > factorLimit_)
+        {
+            useFactor_ = false;  // too large for a dense triangle: the grouped sparse solves from now on
+            factor_.clear();
+            return false;
+        }
+        if (positionOf_.size() != s)
+            positionOf_.assign(s, absent);
+        // Rows that left the passive set leave the factor, the last ones first (cheaper).
+        for (std::size_t q = factorRows_.size(); q-- > 0;)
+        {
+            const std::size_t k = factorRows_[q];
+            if (passive[k])
+                continue;
+            factor_.remove(q);
+            factorRows_.erase(factorRows_.begin() + static_cast<std::ptrdiff_t>(q));
+            positionOf_[k] = absent;
+            for (std::size_t r = q; r < factorRows_.size(); ++r)
+                positionOf_[factorRows_[r]] = r;
+        }
+        // Rows that entered are appended together: their products with the factor's rows and among
+        // themselves go through the coordinates they share (the block's columns).
+        const std::size_t kept = factorRows_.size();
+        for (std::size_t k = 0; k < s; ++k)
+            if (passive[k] && positionOf_[k] == absent)
+            {
+                positionOf_[k] = factorRows_.size();
+                factorRows_.push_back(k);
+            }
+        const Eigen::Index fresh = static_cast<Eigen::Index>(factorRows_.size() - kept);
+        if (fresh > 0)
+        {
+            cross_.setZero(static_cast<Eigen::Index>(kept), fresh);
+            gram_.setZero(fresh, fresh);
+            for (Eigen::Index j = 0; j < fresh; ++j)
+            {
+                const std::size_t k = factorRows_[kept + static_cast<std::size_t>(j)];
+                gram_(j, j) = regularization;
+                for (std::size_t e = block.rowStart[k]; e < block.rowStart[k + 1]; ++e)
+                {
+                    const GradientEntry &a = block.rowEntries[e];
+                    for (std::size_t f = block.columnStart[a.index]; f < block.columnStart[a.index + 1]; ++f)
+                    {
+                        const std::size_t q = positionOf_[block.columnEntries[f].index];
+                        if (q == absent)
+                            continue;
+                        const double v = a.value * block.columnEntries[f].value;
+                        if (q < kept)
+                            cross_(static_cast<Eigen::Index>(q), j) += v;
+                        else
+                            gram_(static_cast<Eigen::Index>(q - kept), j) += v;
+                    }
+                }
+            }
+            if (kept == 0 && fresh > static_cast<Eigen::Index>(sparseStart))
+            {
+                // A fresh factor of a large sparse G: a sparse factorization (fill-reducing order)
+                // costs far less than the dense one; the order becomes the factor's.
+                const Eigen::SparseMatrix<double> g = gram_.sparseView();
+                const Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt(g);
+                if (llt.info() == Eigen::Success)
+                {
+                    const Eigen::SparseMatrix<double> l = llt.matrixL();
+                    if ((l.diagonal().array().square() >= regularization).all())
+                    {
+                        const auto &order = llt.permutationP().indices();
+                        const std::vector<std::size_t> rows(factorRows_);
+                        for (std::size_t i = 0; i < rows.size(); ++i)
+                            factorRows_[static_cast<std::size_t>(order[static_cast<Eigen::Index>(i)])] =
+                                rows[i];
+                        for (std::size_t q = 0; q < factorRows_.size(); ++q)
+                            positionOf_[factorRows_[q]] = q;
+                        factor_.assign(l);
+                    }
+                }
+            }
+            if (factor_.size() != factorRows_.size())
+                factor_.append(cross_, gram_, regularization);
+        }
+        Eigen::VectorXd rhs(static_cast<Eigen::Index>(factorRows_.size())), zp;
+        for (std::size_t q = 0; q < factorRows_.size(); ++q)
+            rhs[static_cast<Eigen::Index>(q)] = -block.c[static_cast<Eigen::Index>(factorRows_[q])];
+        factor_.solve(rhs, zp);
+        z.setZero(static_cast<Eigen::Index>(s));
+        for (std::size_t q = 0; q < factorRows_.size(); ++q)
+            z[static_cast<Eigen::Index>(factorRows_[q])] = zp[static_cast<Eigen::Index>(q)];
+        return true;
+    }
+
     unsigned int PolytopeProjection::solveBlock(const Block &block, double regularization, double scale,
                                                 Eigen::VectorXd &lambda,
                                                 const ompl::base::PlannerTerminationCondition *ptc)
@@ -206,6 +305,11 @@ namespace ompl_formation
         const bool batch = m > denseLimit_;
         memo_.clear();
         memoEntries_ = 0;
+        // A crowd's passive set changes a row or a batch at a time: one factor updated in place.
+        useFactor_ = batch && factorLimit_ > 0;
+        factor_.clear();
+        factorRows_.clear();
+        positionOf_.assign(m, std::numeric_limits<std::size_t>::max());
         std::vector<bool> passive(m, false);
         for (std::size_t k = 0; k < m; ++k)
             passive[k] = lambda[static_cast<Eigen::Index>(k)] > 0.0;

@@ -58,9 +58,31 @@ namespace ompl_formation
                 for (std::int64_t y = cellIndex(b.min().y(), cell_); y <= cellIndex(b.max().y(), cell_); ++y)
                     for (std::int64_t z = cellIndex(b.min().z(), cell_); z <= cellIndex(b.max().z(), cell_);
                          ++z)
-                        entries_.push_back({x, y, z, static_cast<unsigned int>(i)});
+                        entries_.push_back({x, y, z, 0, static_cast<unsigned int>(i)});
         }
-        std::sort(entries_.begin(), entries_.end());
+        // Number the cells of the grid's range in (x, y, z) order when the count fits 62 bits: the
+        // same order as comparing (x, y, z), by one key.
+        std::int64_t low[3], span[3];
+        for (int a = 0; a < 3; ++a)
+        {
+            low[a] = cellIndex(all.min()[a], cell_);
+            span[a] = cellIndex(all.max()[a], cell_) - low[a] + 1;
+        }
+        const double cells =
+            static_cast<double>(span[0]) * static_cast<double>(span[1]) * static_cast<double>(span[2]);
+        if (cells < 4.0e18)
+        {
+            for (Entry &e : entries_)
+                e.key = (static_cast<std::uint64_t>(e.x - low[0]) * static_cast<std::uint64_t>(span[1]) +
+                         static_cast<std::uint64_t>(e.y - low[1])) *
+                            static_cast<std::uint64_t>(span[2]) +
+                        static_cast<std::uint64_t>(e.z - low[2]);
+            std::sort(entries_.begin(), entries_.end(),
+                      [](const Entry &a, const Entry &b)
+                      { return a.key != b.key ? a.key < b.key : a.box < b.box; });
+        }
+        else
+            std::sort(entries_.begin(), entries_.end());
         for (std::size_t first = 0; first < entries_.size();)
         {
             std::size_t last = first + 1;
