@@ -29,13 +29,16 @@ namespace ompl_formation
         rows of a block are inactive, and the active ones fall into small groups). So memory is
         linear in the rows' entries plus the passive groups' products, whatever the number of rows
         (issue 18: 100,000 rows on the same few coordinates need no 100,000^2 matrix; their passive
-        set, being independent, has at most as many rows as coordinates).
+        set, being independent, has at most as many rows as coordinates); a crowd's dense factor adds
+        at most getFactorLimit()^2 doubles.
 
         A block of up to getDenseLimit() rows adds one constraint per change, the textbook method; a
         larger block (a crowd) adds at once the most violated constraints that share no coordinate,
         drops those that could not move, and falls back to one at a time where that does not lower
-        the dual objective. Groups above the dense limit are factorized sparse (Eigen's
-        SimplicialLDLT). The termination condition is polled before every change. */
+        the dual objective; its passive set is kept in one GramCholesky factor updated in place
+        per change (up to getFactorLimit() rows), beyond that its groups are factorized sparse
+        (Eigen's SimplicialLDLT) at every change. The termination condition is polled before every
+        change. */
     class PolytopeProjection
     {
       public:

@@ -8,9 +8,10 @@ the planner's solve(), its path checked by the certified motion validator: "corr
       scenarios/swarm/, the others are written into the work directory), RUNS seeds each; writes
       DIR/scaling.csv, docs/figures/scaling.png (log-log, with the fitted exponent) and prints a
       Markdown table for docs/results.md.
-  scripts/scaling_benchmark.py compare --old OLD_BINARY [--runs 5] [--work DIR]
+  scripts/scaling_benchmark.py compare --old OLD_BINARY [--runs 5] [--rounds 1] [--problems A,B] [--work DIR]
       the Table 3.1/3.2 problems and crossing/star_rotation 32 and 64, potential connector, RUNS
-      seeds, the old binary and this build's alternately per problem (one run, the same load);
+      seeds, the old binary and this build's alternately per problem, ROUNDS times (one run, the
+      same load; medians over every round's runs, iterations compared seed by seed);
       prints median times, their ratio and whether the iteration counts of every seed are equal.
   scripts/scaling_benchmark.py plot [--work DIR]
       the table, exponent and figure again from DIR/scaling.csv.
@@ -166,10 +167,14 @@ def compare(args):
     print("| problem | old median (s) | new median (s) | new/old | solved old/new | iterations equal |")
     print("| --- | --- | --- | --- | --- | --- |")
     print("load before:", " ".join(load()), file=sys.stderr)
-    for name in SMALL:
+    for name in (args.problems.split(",") if args.problems else SMALL):
         scenario = os.path.join(SOURCE, "scenarios", name + ".yaml")
-        old = summary(run_campaign(args.old, name + "_old", scenario, args.runs, 60, args.work))
-        new = summary(run_campaign(args.binary, name + "_new", scenario, args.runs, 60, args.work))
+        # ROUNDS alternations of the two binaries (RUNS seeds each), so that both see the same load.
+        old_runs, new_runs = [], []
+        for r in range(args.rounds):
+            old_runs += run_campaign(args.old, "%s_old_%d" % (name, r), scenario, args.runs, 60, args.work)
+            new_runs += run_campaign(args.binary, "%s_new_%d" % (name, r), scenario, args.runs, 60, args.work)
+        old, new = summary(old_runs), summary(new_runs)
         print("| %s | %.4f | %.4f | %.2f | %d/%d | %s |" % (
             name, old["median"], new["median"], new["median"] / old["median"], old["solved"], new["solved"],
             "yes" if old["iterations"] == new["iterations"] else "no: %s / %s" % (old["iterations"],
@@ -184,6 +189,8 @@ def main():
     p.add_argument("--binary", default=NEW_BINARY, help="formation-benchmark to measure (default: this build's)")
     p.add_argument("--old", help="compare: the formation-benchmark of the baseline")
     p.add_argument("--runs", type=int, default=5)
+    p.add_argument("--rounds", type=int, default=1, help="compare: alternations of old and new per problem")
+    p.add_argument("--problems", help="compare: comma-separated scenario names (default: the 14 small ones)")
     p.add_argument("--sizes", default="4,8,16,32,64,128,256,512,1000")
     p.add_argument("--time-limit", type=float, default=60.0)
     p.add_argument("--fit-from", type=int, default=64, help="smallest N in the fitted exponent")

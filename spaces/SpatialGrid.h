@@ -40,12 +40,10 @@ namespace ompl_formation
         double getCellSize() const { return cell_; }
 
       private:
-        /** \brief One box entered in one cell; \a key numbers the cells in (x, y, z) order when the
-            grid's cell ranges allow (one integer comparison per sort step instead of four). */
+        /** \brief One box entered in one cell. */
         struct Entry
         {
             std::int64_t x, y, z;
-            std::uint64_t key;
             unsigned int box;
             bool operator<(const Entry &o) const
             {
@@ -54,6 +52,9 @@ namespace ompl_formation
         };
 
         std::vector<Entry> entries_;
+        /** \brief The entries as (cell number in (x, y, z) order, box) while sorting, when the grid's
+            cells can be numbered in 62 bits: one integer comparison instead of four. */
+        std::vector<std::pair<std::uint64_t, unsigned int>> keyed_;
         std::vector<Eigen::AlignedBox3d> grown_;
         double cell_{0.0};
     };

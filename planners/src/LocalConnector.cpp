@@ -1,5 +1,9 @@
 #include "ompl_formation/planners/LocalConnector.h"
 
+#include "ompl_formation/spaces/FormationMotionValidator.h"
+
+#include <ompl/base/SpaceInformation.h>
+
 namespace ompl_formation
 {
     LocalConnector::LocalConnector(ompl::base::SpaceInformationPtr si, ConstraintModelPtr model)
@@ -9,7 +13,12 @@ namespace ompl_formation
 
     bool LocalConnector::acceptable(const ompl::base::State *a, const ompl::base::State *b) const
     {
-        // checkMotion assumes a valid start and checks b itself (FormationMotionValidator does).
+        // FormationMotionValidator::checkMotion(s1, s2) checks s2 before the motion: forward, b need
+        // not be checked twice (a swarm's validity check is a grid over every spacecraft). Reversed,
+        // b is the start the validator assumes valid; other validators may not check s2 at all.
+        if (!reversed_ &&
+            dynamic_cast<const FormationMotionValidator *>(si_->getMotionValidator().get()) != nullptr)
+            return certified(a, b);
         return si_->isValid(b) && certified(a, b);
     }
 

@@ -58,7 +58,7 @@ namespace ompl_formation
                 for (std::int64_t y = cellIndex(b.min().y(), cell_); y <= cellIndex(b.max().y(), cell_); ++y)
                     for (std::int64_t z = cellIndex(b.min().z(), cell_); z <= cellIndex(b.max().z(), cell_);
                          ++z)
-                        entries_.push_back({x, y, z, 0, static_cast<unsigned int>(i)});
+                        entries_.push_back({x, y, z, static_cast<unsigned int>(i)});
         }
         // Number the cells of the grid's range in (x, y, z) order when the count fits 62 bits: the
         // same order as comparing (x, y, z), by one key.
@@ -72,14 +72,26 @@ namespace ompl_formation
             static_cast<double>(span[0]) * static_cast<double>(span[1]) * static_cast<double>(span[2]);
         if (cells < 4.0e18)
         {
-            for (Entry &e : entries_)
-                e.key = (static_cast<std::uint64_t>(e.x - low[0]) * static_cast<std::uint64_t>(span[1]) +
-                         static_cast<std::uint64_t>(e.y - low[1])) *
-                            static_cast<std::uint64_t>(span[2]) +
-                        static_cast<std::uint64_t>(e.z - low[2]);
-            std::sort(entries_.begin(), entries_.end(),
-                      [](const Entry &a, const Entry &b)
-                      { return a.key != b.key ? a.key < b.key : a.box < b.box; });
+            // Sort (key, box) pairs, half the size of the entries, and decode the cells after.
+            const auto s1 = static_cast<std::uint64_t>(span[1]), s2 = static_cast<std::uint64_t>(span[2]);
+            keyed_.resize(entries_.size());
+            for (std::size_t q = 0; q < entries_.size(); ++q)
+            {
+                const Entry &e = entries_[q];
+                keyed_[q] = {(static_cast<std::uint64_t>(e.x - low[0]) * s1 +
+                              static_cast<std::uint64_t>(e.y - low[1])) *
+                                     s2 +
+                                 static_cast<std::uint64_t>(e.z - low[2]),
+                             e.box};
+            }
+            std::sort(keyed_.begin(), keyed_.end());
+            for (std::size_t q = 0; q < keyed_.size(); ++q)
+            {
+                const std::uint64_t key = keyed_[q].first;
+                entries_[q] = {static_cast<std::int64_t>(key / s2 / s1) + low[0],
+                               static_cast<std::int64_t>(key / s2 % s1) + low[1],
+                               static_cast<std::int64_t>(key % s2) + low[2], keyed_[q].second};
+            }
         }
         else
             std::sort(entries_.begin(), entries_.end());

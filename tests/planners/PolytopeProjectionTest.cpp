@@ -143,6 +143,34 @@ TEST_CASE("a crowd: the many-at-once path gives the textbook projection, in memo
     CHECK(crowd.getStoredEntries() == 2u * 6u * hs.size());
 }
 
+TEST_CASE("a crowd's factor updated in place gives the projection of fresh factorizations", "[projection]")
+{
+    // Three chains of 150 rows in one program, and every row repeated (dependent rows, as when two
+    // near-identical linearizations bind): the crowd path with its updated factor against the same
+    // path refactorizing every group at every change (factor limit 0).
+    Eigen::VectorXd p;
+    auto hs = chains(3, 150, 21, p);
+    const std::size_t single = hs.size();
+    for (std::size_t k = 0; k < single; ++k)
+        hs.push_back(hs[k]);
+    PolytopeProjection updated, fresh;
+    updated.setDenseLimit(16);
+    fresh.setDenseLimit(16);
+    fresh.setFactorLimit(0);
+    Eigen::VectorXd y1, y2;
+    updated.project(p, hs, y1);
+    fresh.project(p, hs, y2);
+    CHECK(updated.getBlockCount() == 3u);
+    CHECK((y1 - y2).lpNorm<Eigen::Infinity>() < 1e-9);
+    for (const auto &h : hs)
+    {
+        double ay = 0.0;
+        for (const auto &e : h.a)
+            ay += e.value * y1[static_cast<Eigen::Index>(e.index)];
+        CHECK(ay >= h.b - 1e-9);
+    }
+}
+
 TEST_CASE("many rows on the same coordinates need no m x m matrix", "[projection]")
 {
     // 20,000 half-spaces on the same 3 coordinates (an m x m Gram matrix would be 3.2 GB): the

@@ -90,3 +90,24 @@ TEST_CASE("boxes far larger than the reach: entries stay linear in the boxes", "
     CHECK(grid.getCellSize() > 0.01);
     CHECK(pairs == bruteForce(boxes, 0.01));  // boxes at most 100 apart in x overlap
 }
+
+TEST_CASE("cells too many to number in one key: the same pairs", "[grid]")
+{
+    // Points 2e9 apart with a reach of 0.01: some 1e34 cells span the grid, beyond one 64-bit key,
+    // so the entries are sorted by their three cell indices instead; close pairs at both ends.
+    ompl::RNG rng(8);
+    std::vector<Eigen::AlignedBox3d> boxes;
+    for (int i = 0; i < 40; ++i)
+    {
+        const double side = i % 2 == 0 ? -1e9 : 1e9;
+        const Eigen::Vector3d c(side + rng.uniformReal(0, 0.04), side + rng.uniformReal(0, 0.04),
+                                side + rng.uniformReal(0, 0.04));
+        boxes.emplace_back(c);
+    }
+    SpatialGrid grid;
+    std::vector<std::pair<unsigned int, unsigned int>> pairs;
+    grid.closePairs(boxes, 0.01, pairs);
+    CHECK(!pairs.empty());
+    CHECK(pairs.size() < 20u * 19u);  // not every pair of a side
+    CHECK(pairs == bruteForce(boxes, 0.01));
+}
