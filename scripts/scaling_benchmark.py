@@ -41,12 +41,12 @@ def run_campaign(binary, name, scenario, runs, time_limit, work):
     """Runs formation-benchmark on one scenario, potential connector; returns a list of run dicts."""
     os.makedirs(work, exist_ok=True)
     cfg = os.path.join(work, name + ".cfg")
-    log = name + ".log"
+    log = name + ".log"  # benchmark.output is the directory of DIR/<problem name>.log
     with open(cfg, "w") as f:
         f.write("[problem]\nname = %s\nscenario = %s\n\n[benchmark]\ntime_limit = %g\nmem_limit = 8192\n"
                 "run_count = %d\noutput = %s\nsave_paths = none\nseed = 1\n\n[planner]\n"
                 "potential = connectorrrt\npotential.connector = potential\n"
-                % (name, os.path.abspath(scenario), time_limit, runs, log))
+                % (name, os.path.abspath(scenario), time_limit, runs, os.path.abspath(work)))
     subprocess.run([binary, cfg, "--out", work, "-q"], check=True)
     return parse_log(os.path.join(work, log))
 
