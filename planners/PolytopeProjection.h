@@ -1,6 +1,7 @@
 #ifndef OMPL_FORMATION_PLANNERS_POLYTOPE_PROJECTION_
 #define OMPL_FORMATION_PLANNERS_POLYTOPE_PROJECTION_
 
+#include "ompl_formation/planners/GramCholesky.h"
 #include "ompl_formation/spaces/ConstraintModel.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -28,13 +29,16 @@ namespace ompl_formation
         rows of a block are inactive, and the active ones fall into small groups). So memory is
         linear in the rows' entries plus the passive groups' products, whatever the number of rows
         (issue 18: 100,000 rows on the same few coordinates need no 100,000^2 matrix; their passive
-        set, being independent, has at most as many rows as coordinates).
+        set, being independent, has at most as many rows as coordinates); a crowd's dense factor adds
+        at most getFactorLimit()^2 doubles.
 
         A block of up to getDenseLimit() rows adds one constraint per change, the textbook method; a
         larger block (a crowd) adds at once the most violated constraints that share no coordinate,
         drops those that could not move, and falls back to one at a time where that does not lower
-        the dual objective. Groups above the dense limit are factorized sparse (Eigen's
-        SimplicialLDLT). The termination condition is polled before every change. */
+        the dual objective; its passive set is kept in one GramCholesky factor updated in place
+        per change (up to getFactorLimit() rows), beyond that its groups are factorized sparse
+        (Eigen's SimplicialLDLT) at every change. The termination condition is polled before every
+        change. */
     class PolytopeProjection
     {
       public:
@@ -57,6 +61,13 @@ namespace ompl_formation
         void setDenseLimit(unsigned int rows) { denseLimit_ = rows; }
         /** \brief See setDenseLimit(). */
         unsigned int getDenseLimit() const { return denseLimit_; }
+
+        /** \brief Largest passive set of a block above the dense limit whose A_P A_P^T is kept as one
+            GramCholesky factor updated in place per change (rows, default 2048: a 32 MB triangle);
+            0 or a larger passive set: the grouped sparse factorizations. */
+        void setFactorLimit(std::size_t rows) { factorLimit_ = rows; }
+        /** \brief See setFactorLimit(). */
+        std::size_t getFactorLimit() const { return factorLimit_; }
 
         /** \brief Projects \a p onto the intersection of \a halfSpaces into \a y; returns the number of
             active-set changes. An empty intersection gives the least-squares compromise of the
@@ -119,7 +130,18 @@ namespace ompl_formation
         void solvePassive(const Block &block, const std::vector<bool> &passive, double regularization,
                           Eigen::VectorXd &z);
 
+        /** \brief solvePassive() through factor_, updated to the \a passive rows; false (and
+            useFactor_ off for the rest of the block) when they exceed factorLimit_. */
+        bool solveFactored(const Block &block, const std::vector<bool> &passive, double regularization,
+                           Eigen::VectorXd &z);
+
         double tolerance_{1e-12};
+        std::size_t factorLimit_{2048};
+        bool useFactor_{false};
+        GramCholesky factor_;
+        /** \brief The block's rows in factor_ in its order, and each row's position there (or none). */
+        std::vector<std::size_t> factorRows_, positionOf_;
+        Eigen::MatrixXd cross_, gram_;
         unsigned int denseLimit_{96};
         std::size_t blockCount_{0}, largestBlock_{0};
         std::vector<Block> blocks_;

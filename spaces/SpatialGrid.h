@@ -52,6 +52,9 @@ namespace ompl_formation
         };
 
         std::vector<Entry> entries_;
+        /** \brief The entries as (cell number in (x, y, z) order, box) while sorting, when the grid's
+            cells can be numbered in 62 bits: one integer comparison instead of four. */
+        std::vector<std::pair<std::uint64_t, unsigned int>> keyed_;
         std::vector<Eigen::AlignedBox3d> grown_;
         double cell_{0.0};
     };

@@ -60,7 +60,41 @@ namespace ompl_formation
                          ++z)
                         entries_.push_back({x, y, z, static_cast<unsigned int>(i)});
         }
-        std::sort(entries_.begin(), entries_.end());
+        // Number the cells of the grid's range in (x, y, z) order when the count fits 62 bits: the
+        // same order as comparing (x, y, z), by one key.
+        std::int64_t low[3], span[3];
+        for (int a = 0; a < 3; ++a)
+        {
+            low[a] = cellIndex(all.min()[a], cell_);
+            span[a] = cellIndex(all.max()[a], cell_) - low[a] + 1;
+        }
+        const double cells =
+            static_cast<double>(span[0]) * static_cast<double>(span[1]) * static_cast<double>(span[2]);
+        if (cells < 4.0e18)
+        {
+            // Sort (key, box) pairs, half the size of the entries, and decode the cells after.
+            const auto s1 = static_cast<std::uint64_t>(span[1]), s2 = static_cast<std::uint64_t>(span[2]);
+            keyed_.resize(entries_.size());
+            for (std::size_t q = 0; q < entries_.size(); ++q)
+            {
+                const Entry &e = entries_[q];
+                keyed_[q] = {(static_cast<std::uint64_t>(e.x - low[0]) * s1 +
+                              static_cast<std::uint64_t>(e.y - low[1])) *
+                                     s2 +
+                                 static_cast<std::uint64_t>(e.z - low[2]),
+                             e.box};
+            }
+            std::sort(keyed_.begin(), keyed_.end());
+            for (std::size_t q = 0; q < keyed_.size(); ++q)
+            {
+                const std::uint64_t key = keyed_[q].first;
+                entries_[q] = {static_cast<std::int64_t>(key / s2 / s1) + low[0],
+                               static_cast<std::int64_t>(key / s2 % s1) + low[1],
+                               static_cast<std::int64_t>(key % s2) + low[2], keyed_[q].second};
+            }
+        }
+        else
+            std::sort(entries_.begin(), entries_.end());
         for (std::size_t first = 0; first < entries_.size();)
         {
             std::size_t last = first + 1;
