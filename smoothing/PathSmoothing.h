@@ -34,10 +34,10 @@ namespace ompl_formation
         /** \brief The choice of no smoother ("none"). */
         static const std::string none;
         /** \brief The choice by the problem ("auto", the default): ScpSmoother ("scp") under the zoh
-            model where IpoptSmoother would split the problem per spacecraft (more than its joint limit,
-            8 spacecraft, IpoptSmoother::decompositionFor()): there scp is faster on every formation
-            scenario and as cheap or cheaper (docs/smoothing.md, "scp against ipopt"); IpoptSmoother
-            ("ipopt") otherwise, and whenever a decomposition is asked for. */
+            model, where it was faster than IpoptSmoother on every formation scenario and as cheap
+            within 1% on all but the crossings (docs/smoothing.md, "scp against ipopt");
+            IpoptSmoother ("ipopt") under euler (scp is zoh only) and whenever a decomposition is asked
+            for (it applies to ipopt). */
         static const std::string automatic;
 
         /** \brief What to run. */

@@ -1,7 +1,5 @@
 #include "ompl_formation/smoothing/PathSmoothing.h"
 
-#include "ompl_formation/smoothing/IpoptSmoother.h"
-
 #include "ompl_formation/smoothing/SmoothingCost.h"
 #include "ompl_formation/smoothing/TimeParameterization.h"
 #include "ompl_formation/smoothing/TrajectoryVerifier.h"
@@ -21,17 +19,11 @@ namespace ompl_formation
         : setup_(setup), options_(std::move(options)), registry_(registry)
     {
         if (options_.smoother == automatic)
-        {
-            const Scenario &scenario = setup.getScenario();
-            const bool split =
-                IpoptSmoother(setup).decompositionFor(static_cast<unsigned int>(scenario.spacecraft.size()),
-                                                      scenario.dynamics) != Decomposition::Joint;
-            options_.smoother = scenario.dynamics == Scenario::Dynamics::Zoh && split &&
+            options_.smoother = setup.getScenario().dynamics == Scenario::Dynamics::Zoh &&
                                         options_.decomposition == Decomposition::Automatic &&
                                         registry_.has("scp")
                                     ? "scp"
                                     : "ipopt";
-        }
         if (options_.smoother != none && !registry_.has(options_.smoother))
         {
             std::string known;

@@ -200,9 +200,11 @@ namespace ompl_formation
         std::vector<InteriorPointQp> solvers(n);
         for (InteriorPointQp &solver : solvers)
         {
-            // The programs are proposals, certified after propagation: 1e-6 is ample.
+            // The programs are proposals, certified after propagation: 1e-6 and one refinement step are
+            // ample.
             InteriorPointQp::Settings settings = solver.getSettings();
             settings.tolerance = 1e-6;
+            settings.refinementSteps = 1;
             solver.setSettings(settings);
         }
         const unsigned int threads = threads_ == 0 ? defaultThreadCount() : threads_;

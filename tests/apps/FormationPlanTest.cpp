@@ -112,9 +112,10 @@ TEST_CASE("formation-plan solves the default scenario and the written path re-ve
     const std::string summary = readText(dir / "summary.json");
     CHECK(summary.find("\"solved\": true") != std::string::npos);
     CHECK(summary.find("\"seed\": 3") != std::string::npos);
-    // Smoothed by default, and the trajectory passed the 10x check.
-    CHECK(summary.find("\"smoother\": \"ipopt\"") != std::string::npos);
-    CHECK(summary.find("\"decomposition\": \"joint\"") != std::string::npos);
+    // Smoothed by default (auto: scp under zoh, one program per spacecraft), and the trajectory passed
+    // the check.
+    CHECK(summary.find("\"smoother\": \"scp\"") != std::string::npos);
+    CHECK(summary.find("\"decomposition\": \"spacecraft\"") != std::string::npos);
     CHECK(summary.find("\"trajectory_feasible\": true") != std::string::npos);
     CHECK(fs::exists(dir / "trajectory.csv"));
     CHECK(fs::exists(dir / "trajectory.json"));

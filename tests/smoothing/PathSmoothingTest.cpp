@@ -127,15 +127,12 @@ TEST_CASE("PathSmoothing refuses a smoother its registry does not hold", "[smoot
                       "unknown smoother 'ipopt': expected one of none, auto");
 }
 
-TEST_CASE("PathSmoothing: auto is scp where Ipopt would split the zoh problem, else ipopt", "[smoothing]")
+TEST_CASE("PathSmoothing: auto is scp under zoh, ipopt under euler or with a decomposition", "[smoothing]")
 {
-    // IpoptSmoother runs jointly up to 8 spacecraft under zoh (decompositionFor) and sweeps above.
     PathSmoothing::Options options;
     REQUIRE(options.smoother == PathSmoothing::automatic);
     CHECK(PathSmoothing(FormationSetup(smoothing_test::scenario("simple_maneuver")), options).getSmoother() ==
-          "ipopt");
-    CHECK(PathSmoothing(FormationSetup(smoothing_test::scenario("crossing_8")), options).getSmoother() ==
-          "ipopt");
+          "scp");
     CHECK(PathSmoothing(FormationSetup(smoothing_test::scenario("crossing_16")), options).getSmoother() ==
           "scp");
     CHECK(PathSmoothing(FormationSetup(smoothing_test::scenario("crossing_16", Scenario::Dynamics::Euler)),

@@ -123,7 +123,9 @@ test('a smoothed formation result: positions at and between points, cones, click
     assert.equal(states[n], expected, `${c.name} at step ${k}`);
   });
 
-  // Clicking a spacecraft selects it; clicking it again clears the selection.
+  // Clicking a spacecraft selects it; clicking it again clears the selection (at the time point k,
+  // where the spacecraft are apart on screen).
+  await page.evaluate((t) => window.viewer.setTime(t), traj.time[k]);
   const [x, y] = await page.evaluate(() => window.viewer.screenPosition(1));
   await page.mouse.click(x, y);
   const selected = await page.evaluate(() => window.viewer.selection());
@@ -137,7 +139,8 @@ test('a smoothed formation result: positions at and between points, cones, click
     [traj.pointing[relative].spacecraft, traj.pointing[relative].target]);
 
   // The first row of the worst list is the constraint with the lowest margin of the file; clicking it
-  // selects that constraint.
+  // selects that constraint (from no selection: a click on the selected row clears it).
+  await page.evaluate(() => window.viewer.select(null, -1));
   const lowest = traj.constraints.map((c) => Math.min(...c.true_margin));
   const worst = lowest.indexOf(Math.min(...lowest));
   await page.click('#worst li:first-child');
