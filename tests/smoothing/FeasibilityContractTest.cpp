@@ -1,8 +1,9 @@
 // The smoother's feasibility contract (issue 4): whatever the optimizer does, smooth() returns a
 // trajectory that passes the check (true constraints certified between the points, the dynamics of its
-// model, ends), never costs more than its input, and says which fallback happened. The Ipopt results
-// (zoh, the default) are written and re-integrated independently (Reintegration.h); the SLP smoother runs
-// on the seed's Euler model, which its LPs linearize.
+// model, ends), never costs more than its input, and says which fallback happened. The Ipopt and the scp
+// results (zoh, the default model; scp the default smoother) are written and re-integrated
+// independently (Reintegration.h); the SLP smoother runs on the seed's Euler model, which its LPs
+// linearize.
 //
 // Scenarios: every formation file of scenarios/ with at most 4 spacecraft, plus crossing_8 (the
 // 16/32/64-spacecraft ones take too long for ctest on 2 cores; benchmarks/SmootherBenchmark.cpp covers
@@ -11,6 +12,7 @@
 #include "SmoothingTestSupport.h"
 
 #include "ompl_formation/smoothing/IpoptSmoother.h"
+#include "ompl_formation/smoothing/ScpSmoother.h"
 #include "ompl_formation/smoothing/SlpSmoother.h"
 #include "ompl_formation/smoothing/TimeParameterization.h"
 #include "ompl_formation/smoothing/TrajectoryWriter.h"
@@ -49,6 +51,19 @@ namespace
         CHECK(r.costAfter <= r.costBefore * (1.0 + 1e-6));
         CHECK(r.costAfter >= r.costLowerBound * (1.0 - 1e-6));
     }
+
+    /** Writes \a r's trajectory as \a tag.csv and re-integrates the written inputs independently:
+        every written state and the goal, at rest, within 1e-6. */
+    void checkFlown(const FormationSetup &setup, const Scenario &scenario, const std::string &tag,
+                    const SmoothingResult &r)
+    {
+        const std::filesystem::path csv = std::filesystem::path(FORMATION_BINARY_DIR) / (tag + ".csv");
+        TrajectoryWriter(setup).writeCsv(csv.string(), r.trajectory);
+        const smoothing_test::Reintegration flown =
+            smoothing_test::reintegrate(csv.string(), smoothing_test::expectedOf(scenario));
+        CHECK(flown.maxStateError < 1e-6);
+        CHECK(flown.maxGoalError < 1e-6);
+    }
 }  // namespace
 
 TEST_CASE("Every formation scenario: smoothing keeps it feasible at 10x and never raises the cost",
@@ -72,13 +87,14 @@ TEST_CASE("Every formation scenario: smoothing keeps it feasible at 10x and neve
         const SmoothingResult r = ipopt.smooth(discretize(setup, path, CostType::L1));
         CHECK(r.verification.maxBoundaryError < 1e-9);
         checkContract(r);
-        const std::filesystem::path csv =
-            std::filesystem::path(FORMATION_BINARY_DIR) / ("contract_" + name + ".csv");
-        TrajectoryWriter(setup).writeCsv(csv.string(), r.trajectory);
-        const smoothing_test::Reintegration flown =
-            smoothing_test::reintegrate(csv.string(), smoothing_test::expectedOf(scenario));
-        CHECK(flown.maxStateError < 1e-6);
-        CHECK(flown.maxGoalError < 1e-6);
+        checkFlown(setup, scenario, "contract_" + name, r);
+
+        // The default smoother under zoh, the same contract and the same independent re-integration.
+        ScpSmoother scp(setup);
+        scp.setTimeLimit(30.0);
+        const SmoothingResult c = scp.smooth(discretize(setup, path, CostType::L1));
+        checkContract(c);
+        checkFlown(setup, scenario, "contract_scp_" + name, c);
 
         FormationSetup euler(smoothing_test::scenario(name, Scenario::Dynamics::Euler));
         SlpSmoother slp(euler);
