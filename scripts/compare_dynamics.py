@@ -32,9 +32,9 @@ def with_dynamics(scenario, model, directory):
     return path
 
 
-def run(app, scenario, out):
-    """formation-plan on scenario into out; its summary.json, or None."""
-    subprocess.run([app, scenario, "--out", out, "--quiet"], stdout=subprocess.DEVNULL,
+def run(app, scenario, out, options=()):
+    """formation-plan on scenario (with the extra command-line options) into out; its summary.json, or None."""
+    subprocess.run([app, scenario, *options, "--out", out, "--quiet"], stdout=subprocess.DEVNULL,
                    stderr=subprocess.DEVNULL, check=False)
     try:
         with open(os.path.join(out, "summary.json")) as f:

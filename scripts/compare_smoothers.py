@@ -15,23 +15,10 @@ import glob
 import os
 import platform
 import statistics
-import subprocess
 import sys
 import tempfile
 
-from compare_dynamics import SOURCE, cell, with_dynamics
-
-
-def run(app, scenario, smoother, out):
-    """formation-plan on scenario with smoother into out; its summary.json, or None."""
-    import json
-    subprocess.run([app, scenario, "--smoother", smoother, "--out", out, "--quiet"],
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
-    try:
-        with open(os.path.join(out, "summary.json")) as f:
-            return json.load(f)
-    except (OSError, ValueError):
-        return None
+from compare_dynamics import SOURCE, cell, run, with_dynamics
 
 
 def main():
@@ -63,7 +50,8 @@ def main():
                 directory = os.path.join(root, label.replace(":", "_"))
                 os.makedirs(directory, exist_ok=True)
                 source = with_dynamics(scenario, v[1], directory) if len(v) > 1 else scenario
-                results[label].append(run(args.app, source, v[0], os.path.join(directory, f"{name}_{attempt}")))
+                results[label].append(run(args.app, source, os.path.join(directory, f"{name}_{attempt}"),
+                                          ["--smoother", v[0]]))
         row = f"| {name} |"
         count = None
         for v in variants:

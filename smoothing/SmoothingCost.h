@@ -29,6 +29,11 @@ namespace ompl_formation
       public:
         /** \brief The cost \a type of \a trajectory (inputs of steps 0..K-1; step K has none). */
         static double evaluate(const Trajectory &trajectory, CostType type);
+        /** \brief The part of evaluate() of spacecraft \a i alone. */
+        static double evaluate(const Trajectory &trajectory, unsigned int i, CostType type);
+        /** \brief The term of one sample's inputs, before the factor dt: |T|_1 + |M|_1 (L1) or
+            |T|^2 + |M|^2 (quadratic). */
+        static double inputTerm(const SpacecraftSample &sample, CostType type);
 
         /** \brief A lower bound of the cost \a type over every trajectory with the same K, dt, inertia
             and end configurations as \a trajectory, rest to rest, whatever the path constraints

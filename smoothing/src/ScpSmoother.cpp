@@ -74,10 +74,9 @@ namespace ompl_formation
             return norm > 1e-12 ? Eigen::Vector3d(closest / norm) : Eigen::Vector3d::Zero();
         }
 
-        /** A collision constraint with its pair and safe radius. */
+        /** A collision constraint's pair and safe radius. */
         struct Pair
         {
-            const FormationConstraint *constraint;
             unsigned int i, j;
             double radius;
         };
@@ -94,19 +93,6 @@ namespace ompl_formation
         {
             for (unsigned int k = 0; k < t.numSteps(); ++k)
                 t.model().step(t.inertia(i), t.at(k, i), t.timeStep(), t.at(k + 1, i));
-        }
-
-        /** The cost \a type of spacecraft \a i of \a t. */
-        double spacecraftCost(const Trajectory &t, unsigned int i, CostType type)
-        {
-            double sum = 0.0;
-            for (unsigned int k = 0; k < t.numSteps(); ++k)
-            {
-                const SpacecraftSample &s = t.at(k, i);
-                sum += type == CostType::L1 ? s.force.lpNorm<1>() + s.torque.lpNorm<1>()
-                                            : s.force.squaredNorm() + s.torque.squaredNorm();
-            }
-            return t.timeStep() * sum;
         }
     }  // namespace
 
@@ -168,16 +154,13 @@ namespace ompl_formation
         // Collisions get half-spaces; the rest is linearized at the points.
         std::vector<Pair> pairs;
         std::vector<const FormationConstraint *> others;
-        std::vector<std::vector<const FormationConstraint *>> involving(n);
         for (const auto &c : constraints())
         {
             const std::vector<unsigned int> sc = c->spacecraft();
             if (dynamic_cast<const CollisionConstraint *>(c.get()) != nullptr && sc.size() == 2)
-                pairs.push_back({c.get(), sc[0], sc[1], c->screeningDistance()});
+                pairs.push_back({sc[0], sc[1], c->screeningDistance()});
             else
                 others.push_back(c.get());
-            for (const unsigned int i : sc)
-                involving[i].push_back(c.get());
         }
 
         // The pairs by (i, j), for the grid's close pairs.
@@ -196,7 +179,7 @@ namespace ompl_formation
 
         std::vector<double> epsR(n, trustRegion_), epsQ(n, attitudeTrustRegion_), costs(n);
         for (unsigned int i = 0; i < n; ++i)
-            costs[i] = spacecraftCost(x, i, cost);
+            costs[i] = SmoothingCost::evaluate(x, i, cost);
         std::vector<InteriorPointQp> solvers(n);
         for (InteriorPointQp &solver : solvers)
         {
@@ -210,6 +193,11 @@ namespace ompl_formation
         const unsigned int threads = threads_ == 0 ? defaultThreadCount() : threads_;
         const double sqrt3 = std::sqrt(3.0);
 
+        // A spacecraft whose trust regions both fell below their minimum stops moving.
+        const auto canMove = [&](unsigned int i) {
+            return epsR[i] >= minTrustRegion_ * trustRegion_ ||
+                   epsQ[i] >= minTrustRegion_ * attitudeTrustRegion_;
+        };
         const auto total = [&]
         {
             double sum = 0.0;
@@ -224,7 +212,6 @@ namespace ompl_formation
         SmoothingOutcome outcome = SmoothingOutcome::IterationLimit;
         int iteration = 0;
         std::vector<std::unique_ptr<ScpSubproblem>> programs(n);
-        std::vector<Eigen::VectorXd> solutions(n);
         std::vector<double> predicted(n, 0.0);
         std::vector<std::pair<double, double>> use(n, {0.0, 0.0});
         std::vector<char> moving(n, 0), solved(n, 0), recentlyRejected(n, 0);
@@ -242,8 +229,7 @@ namespace ompl_formation
             const double before = total();
             for (unsigned int i = 0; i < n; ++i)
             {
-                moving[i] = epsR[i] >= minTrustRegion_ * trustRegion_ ||
-                            epsQ[i] >= minTrustRegion_ * attitudeTrustRegion_;
+                moving[i] = canMove(i);
                 translation[i] = sqrt3 * epsR[i];
                 rotation[i] = sqrt3 * epsQ[i];
             }
@@ -380,7 +366,7 @@ namespace ompl_formation
                     copySpacecraft(x, i, y);
                     continue;
                 }
-                newCost[i] = spacecraftCost(y, i, cost);
+                newCost[i] = SmoothingCost::evaluate(y, i, cost);
                 const double scale = std::max(before / n, 1e-12);
                 if (predicted[i] > tolerance_ * scale)
                     progress = true;
@@ -395,18 +381,25 @@ namespace ompl_formation
                     copySpacecraft(x, i, y);
                 }
             }
+            // The first round checks every constraint of a moved spacecraft; a later one only those
+            // that an undo of the round before changed (the others' configurations are the same).
+            std::vector<char> touched = changed;
             for (;;)
             {
                 std::vector<const FormationConstraint *> toCheck;
                 for (const auto &c : constraints())
                 {
-                    bool any = false;
+                    bool moved = false, affected = false;
                     for (const unsigned int i : c->spacecraft())
-                        any = any || changed[i];
-                    if (any)
+                    {
+                        moved = moved || changed[i];
+                        affected = affected || touched[i];
+                    }
+                    if (moved && affected)
                         toCheck.push_back(c.get());
                 }
                 const std::vector<double> bounds = getVerifier().certifiedMargins(y, toCheck);
+                std::fill(touched.begin(), touched.end(), 0);
                 bool undone = false;
                 for (std::size_t c = 0; c < toCheck.size(); ++c)
                 {
@@ -419,6 +412,7 @@ namespace ompl_formation
                         {
                             changed[i] = 0;
                             rejected[i] = 1;
+                            touched[i] = 1;
                             copySpacecraft(x, i, y);
                             undone = true;
                         }
@@ -473,8 +467,7 @@ namespace ompl_formation
             }
             bool anyMoving = false;
             for (unsigned int i = 0; i < n; ++i)
-                anyMoving = anyMoving || epsR[i] >= minTrustRegion_ * trustRegion_ ||
-                            epsQ[i] >= minTrustRegion_ * attitudeTrustRegion_;
+                anyMoving = anyMoving || canMove(i);
             if (!anyMoving)
             {
                 status = "scp: trust regions below their minimum";

@@ -93,8 +93,7 @@ namespace ompl_formation
             }
 
             // The cost's terms of this step.
-            currentCost_ += dt * (cost == CostType::L1 ? now.force.lpNorm<1>() + now.torque.lpNorm<1>()
-                                                       : now.force.squaredNorm() + now.torque.squaredNorm());
+            currentCost_ += dt * SmoothingCost::inputTerm(now, cost);
             if (cost == CostType::L1)
                 for (int c = 0; c < 3; ++c)
                     for (const auto &[input, bound] :

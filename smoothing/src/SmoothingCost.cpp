@@ -19,16 +19,26 @@ namespace ompl_formation
         throw std::invalid_argument("unknown cost '" + name + "': expected l1 or quadratic");
     }
 
+    double SmoothingCost::inputTerm(const SpacecraftSample &s, CostType type)
+    {
+        return type == CostType::L1 ? s.force.lpNorm<1>() + s.torque.lpNorm<1>()
+                                    : s.force.squaredNorm() + s.torque.squaredNorm();
+    }
+
     double SmoothingCost::evaluate(const Trajectory &trajectory, CostType type)
     {
         double sum = 0.0;
         for (unsigned int k = 0; k < trajectory.numSteps(); ++k)
             for (unsigned int i = 0; i < trajectory.numSpacecraft(); ++i)
-            {
-                const SpacecraftSample &s = trajectory.at(k, i);
-                sum += type == CostType::L1 ? s.force.lpNorm<1>() + s.torque.lpNorm<1>()
-                                            : s.force.squaredNorm() + s.torque.squaredNorm();
-            }
+                sum += inputTerm(trajectory.at(k, i), type);
+        return trajectory.timeStep() * sum;
+    }
+
+    double SmoothingCost::evaluate(const Trajectory &trajectory, unsigned int i, CostType type)
+    {
+        double sum = 0.0;
+        for (unsigned int k = 0; k < trajectory.numSteps(); ++k)
+            sum += inputTerm(trajectory.at(k, i), type);
         return trajectory.timeStep() * sum;
     }
 
