@@ -6,17 +6,10 @@ add_library(formation_benchmark_support STATIC
   ${CMAKE_CURRENT_LIST_DIR}/benchmark/src/CampaignRanks.cpp
   ${CMAKE_CURRENT_LIST_DIR}/benchmark/src/SolutionPathSaver.cpp)
 target_include_directories(formation_benchmark_support PUBLIC ${CMAKE_CURRENT_LIST_DIR})
-target_link_libraries(formation_benchmark_support PUBLIC ompl_formation::ompl_formation)
-option(FORMATION_WITH_MPI "Build formation-benchmark with MPI if found" ON)
-if(FORMATION_WITH_MPI)
-  find_package(MPI COMPONENTS CXX QUIET)
-endif()
-if(MPI_CXX_FOUND)
+target_link_libraries(formation_benchmark_support PUBLIC ompl_formation::ompl_formation PRIVATE formation_app_support)
+if(MPI_CXX_FOUND)  # found by apps/CMakeLists.txt
   target_compile_definitions(formation_benchmark_support PRIVATE FORMATION_WITH_MPI)
   target_link_libraries(formation_benchmark_support PRIVATE MPI::MPI_CXX)
-  message(STATUS "formation-benchmark: MPI found (${MPI_CXX_LIBRARY_VERSION_STRING})")
-else()
-  message(STATUS "formation-benchmark: without MPI (ranks from launcher variables only)")
 endif()
 formation_set_warnings(formation_benchmark_support)
 

@@ -12,6 +12,7 @@
 #include "ompl_formation/spaces/FormationSetup.h"
 #include "ompl_formation/spaces/ProblemFile.h"
 #include "support/CommandLine.h"
+#include "support/MpiSpacecraftExchange.h"
 #include "support/OutputDirectory.h"
 #include "support/ProgressLog.h"
 #include "viewer/ViewerPage.h"
@@ -55,6 +56,7 @@ namespace
     {
         po::options_description visible("Options");
         double timeLimit = 0.0, range = 0.0;
+        long long threads = 0;
         std::string seed;
         std::string planners, smoothers, smoother = o.smoothing.smoother, cost = "l1", decomposition;
         for (const auto &n : PlannerRegistry::standard().names())
@@ -93,6 +95,8 @@ namespace
             "joint|spacecraft: one NLP/LP over all spacecraft, or the seed's one per spacecraft swept "
             "(default: ipopt joint up to 8 spacecraft and spacecraft above under zoh, joint up to 16 under "
             "euler; slp spacecraft)");
+        add("threads", po::value(&threads),
+            "threads of the per-spacecraft smoother (scp), 0..1024 (default 0: one per core)");
         add("out", po::value(&o.out)->default_value(o.out), "output directory");
         add("quiet,q", "print only errors");
         po::variables_map vm;
@@ -131,6 +135,9 @@ namespace
                                     : decomposition == "joint" ? Decomposition::Joint
                                                                : Decomposition::PerSpacecraft;
         o.smoothing.ownsProcess = true;  // a program: SmootherRegistry::Factory
+        if (threads < 0 || threads > 1024)
+            return bad("--threads expects an integer in [0, 1024], got " + std::to_string(threads));
+        o.smoothing.threads = static_cast<unsigned int>(threads);
         if (vm.count("time-limit"))
         {
             if (!(timeLimit > 0.0 && timeLimit <= Scenario::PlannerSettings::maxTimeLimit))
@@ -178,13 +185,16 @@ namespace
         return params;
     }
 
-    /** The program (exit codes above); errors that leave it are mapped by CommandLine::run(). */
-    int run(int argc, char **argv)
+    /** The program (exit codes above) in a job of the processes of \a exchange (null: alone): every
+        process plans and smooths, sharing the per-spacecraft programs; rank 0 alone writes and logs. */
+    int plan(int argc, char **argv, const std::shared_ptr<apps::MpiSpacecraftExchange> &exchange)
     {
         Options o;
         if (const int code = parse(argc, argv, o); code >= 0)
             return code;
-        apps::ProgressLog log(o.quiet);
+        const bool writer = exchange == nullptr || exchange->rank() == 0;
+        o.smoothing.exchange = exchange;
+        apps::ProgressLog log(o.quiet || !writer);
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
         // Problems are read before anything draws random numbers, so that the seed applies to all.
@@ -232,16 +242,20 @@ namespace
             throw std::invalid_argument(e.what());  // an unknown planner or parameter: bad input
         }
         // Locked and proved writable before planning; the run's files are staged and appear together.
+        // Rank 0 alone writes: the other processes of a job only help it smooth.
         std::optional<apps::OutputDirectory> out;
         try
         {
-            out.emplace(o.out, "formation-plan", resultFiles, "summary.json");
+            if (writer)
+                out.emplace(o.out, "formation-plan", resultFiles, "summary.json");
         }
         catch (const std::runtime_error &e)
         {
             throw std::invalid_argument(e.what());  // an unusable --out: bad input, before any work
         }
-        const std::string &staging = out->staging();
+        const std::string staging = writer ? out->staging() : std::string();
+        if (exchange != nullptr)
+            log("smoothing shared by " + std::to_string(exchange->size()) + " processes (MPI)");
 
         log("planning with " + setup.getPlanner()->getName() + ", time limit " +
             JsonWriter::number(timeLimit) + " s");
@@ -272,22 +286,26 @@ namespace
                 // A smoother never hands back a trajectory that fails its check; if none passes, the
                 // maneuver is not solved and no trajectory is written.
                 const SmoothingResult result = smoothing->smooth(*path);
-                if (result.feasible)
+                if (result.feasible && writer)
                 {
                     TrajectoryWriter(*formation)
                         .write(staging, result.trajectory, &result, smoothing->getSmoother());
                     trajectoryWritten = true;
                 }
-                else
+                else if (!result.feasible)
                     log("no trajectory passed the verification; no trajectory file is written");
-                solved = trajectoryWritten;
+                solved = result.feasible;
             }
             catch (const std::exception &e)
             {
+                if (exchange != nullptr)
+                    throw;  // the other processes may wait for this one: plan() ends them all
                 std::cerr << "formation-plan: smoothing failed: " << e.what() << "\n";
                 solved = false;
             }
         }
+        if (!writer)
+            return solved ? 0 : 1;
 
         if (pathVerified)
             PathWriter::write(setup, *path, staging);
@@ -308,7 +326,8 @@ namespace
                 .field("num_constraints", static_cast<int>(setup.getModel()->numConstraints()))
                 .field("status", status.asString())
                 .field("solved", solved)
-                .field("planning_time_s", planningTime);
+                .field("planning_time_s", planningTime)
+                .field("processes", exchange != nullptr ? static_cast<int>(exchange->size()) : 1);
             const auto progress = setup.getPlanner()->getPlannerProgressProperties();
             if (const auto it = progress.find("iterations INTEGER"); it != progress.end())
                 json.field("iterations", std::stoll(it->second()));
@@ -370,5 +389,22 @@ namespace
 
 int main(int argc, char **argv)
 {
-    return apps::CommandLine::run("formation-plan", [&] { return run(argc, argv); });
+    return apps::CommandLine::run("formation-plan",
+                                  [&]
+                                  {
+                                      // Before the command line: MPI_Init may take its own arguments out.
+                                      const auto exchange = apps::MpiSpacecraftExchange::join(argc, argv);
+                                      if (exchange == nullptr || exchange->size() == 1)
+                                          return plan(argc, argv, exchange);
+                                      try
+                                      {
+                                          return plan(argc, argv, exchange);
+                                      }
+                                      catch (const std::exception &e)
+                                      {
+                                          exchange->abortAll(
+                                              std::string("formation-plan: ") + e.what(),
+                                              dynamic_cast<const std::invalid_argument *>(&e) ? 2 : 1);
+                                      }
+                                  });
 }

@@ -5,6 +5,7 @@
 #include "ompl_formation/smoothing/Decomposition.h"
 #include "ompl_formation/smoothing/SmootherRegistry.h"
 #include "ompl_formation/smoothing/SmoothingResult.h"
+#include "ompl_formation/smoothing/SpacecraftExchange.h"
 #include "ompl_formation/spaces/FormationSetup.h"
 
 #include <ompl/geometric/PathGeometric.h>
@@ -51,6 +52,11 @@ namespace ompl_formation
             Decomposition decomposition{Decomposition::Automatic};
             /** \brief The caller owns its process (SmootherRegistry::Factory); default false. */
             bool ownsProcess{false};
+            /** \brief Threads of a smoother of per-spacecraft programs (Smoother::setThreads()); default
+                0: one per core. */
+            unsigned int threads{0};
+            /** \brief The processes it shares them with (Smoother::setExchange()); default null: none. */
+            SpacecraftExchangePtr exchange;
         };
 
         /** \brief Progress lines ("smoothing with ipopt (L1 cost)", every 10th iteration, the outcome). */

@@ -24,14 +24,17 @@ namespace ompl_formation
           where negative); a row of two spacecraft is split into two halves, each a spacecraft's own.
         - Only rows that can become active inside the trust regions are written (screening).
         - The QPs are solved on getThreads() threads (InteriorPointQp), each spacecraft's inputs
-          propagated under the held-input dynamics and steered to rest at its goal.
+          propagated under the held-input dynamics and steered to rest at its goal. With an exchange
+          (getExchange(), issue 15's decomposition across processes) each process solves the programs
+          of the spacecraft it owns and the moves are shared once per iteration; the result is the
+          same for any number of processes.
         - A spacecraft's move is kept if its cost fell and every constraint it takes part in is proven
           over the whole continuous motion (TrajectoryVerifier::certifiedMargins(), the workspace
           exactly); otherwise it is undone and its trust region halved. A kept move that used its
           trust region doubles it.
         It stops when an iteration undid no move and improved (or predicted to improve) the cost by
-        less than getTolerance() (relative), every trust region is below getMinTrustRegion() times its initial value, or at the iteration
-        or time limit. */
+        less than getTolerance() (relative), every trust region is below getMinTrustRegion() times its initial
+       value, or at the iteration or time limit. */
     class ScpSmoother : public Smoother
     {
       public:
@@ -75,11 +78,6 @@ namespace ompl_formation
         /** \brief See setTimeLimit(). */
         double getTimeLimit() const { return timeLimit_; }
 
-        /** \brief Threads solving the spacecraft's programs (0: every core); default 0. */
-        void setThreads(unsigned int threads) { threads_ = threads; }
-        /** \brief See setThreads(). */
-        unsigned int getThreads() const { return threads_; }
-
         /** \brief Per spacecraft (the only decomposition). */
         Decomposition decompositionFor(unsigned int,
                                        Scenario::Dynamics = Scenario::Dynamics::Zoh) const override
@@ -102,7 +100,6 @@ namespace ompl_formation
         double minTrustRegion_{1e-3};
         double tolerance_{1e-4};
         double timeLimit_{120.0};
-        unsigned int threads_{0};
         unsigned int qpCount_{0}, qpFailures_{0};
     };
 }  // namespace ompl_formation

@@ -3,6 +3,7 @@
 
 #include "ompl_formation/smoothing/Decomposition.h"
 #include "ompl_formation/smoothing/SmoothingResult.h"
+#include "ompl_formation/smoothing/SpacecraftExchange.h"
 #include "ompl_formation/smoothing/TrajectoryVerifier.h"
 #include "ompl_formation/spaces/FormationSetup.h"
 
@@ -77,6 +78,19 @@ namespace ompl_formation
         /** \brief See setMarginRetries(). */
         unsigned int getMarginRetries() const { return marginRetries_; }
 
+        /** \brief Threads a smoother of per-spacecraft programs (ScpSmoother) solves them on; 0 (the
+            default): one per core. A joint solver ignores it. */
+        void setThreads(unsigned int threads) { threads_ = threads; }
+        /** \brief See setThreads(). */
+        unsigned int getThreads() const { return threads_; }
+
+        /** \brief The processes a smoother of per-spacecraft programs (ScpSmoother) shares them with
+            (SpacecraftExchange); default null: this process alone. A smoother that cannot share
+            computes the whole result in every process, so that all of them still end with the same. */
+        void setExchange(SpacecraftExchangePtr exchange) { exchange_ = std::move(exchange); }
+        /** \brief See setExchange(). */
+        const SpacecraftExchangePtr &getExchange() const { return exchange_; }
+
         /** \brief The verifier used (e.g. to change its sub-samples). */
         TrajectoryVerifier &getVerifier() { return verifier_; }
 
@@ -118,6 +132,8 @@ namespace ompl_formation
         double tolerance_{defaultAcceptanceTolerance};
         Scenario scenario_;
         unsigned int marginRetries_{2};
+        unsigned int threads_{0};
+        SpacecraftExchangePtr exchange_;
     };
 }  // namespace ompl_formation
 

@@ -86,6 +86,8 @@ namespace ompl_formation
                 smoother->setDecomposition(options_.decomposition);
             used_ = smoother->decompositionFor(initial.numSpacecraft(), initial.model().type());
             smoother->setCostType(options_.cost);
+            smoother->setThreads(options_.threads);
+            smoother->setExchange(options_.exchange);
             smoother->setProgressCallback(
                 [this](int iteration, double cost, double infeasibility)
                 {

@@ -9,13 +9,16 @@
 #include "ParallelFor.h"
 #include "PositiveSetting.h"
 #include "ScpSubproblem.h"
+#include "SpacecraftBlocks.h"
 
 #include <ompl/util/Console.h>
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -190,7 +193,16 @@ namespace ompl_formation
             settings.refinementSteps = 1;
             solver.setSettings(settings);
         }
-        const unsigned int threads = threads_ == 0 ? defaultThreadCount() : threads_;
+        const unsigned int threads = getThreads() == 0 ? defaultThreadCount() : getThreads();
+        // With an exchange every process builds every program (the screening needs all of them) but
+        // solves only its own; the results are shared once per iteration, and every decision after it
+        // is taken on the same data in every process.
+        const SpacecraftExchange *exchange = getExchange().get();
+        const auto mine = [exchange](unsigned int i) { return exchange == nullptr || exchange->owns(i); };
+        if (exchange != nullptr && !exchange->same(checksum(x)))
+            throw std::runtime_error(
+                "ScpSmoother: the processes start from different trajectories (each "
+                "must plan the same path: the same seed, a planner that finished)");
         const double sqrt3 = std::sqrt(3.0);
 
         // A spacecraft whose trust regions both fell below their minimum stops moving.
@@ -219,7 +231,8 @@ namespace ompl_formation
         std::vector<GradientEntry> gradient;
         while (iteration < maxIterations_)
         {
-            if (elapsed() > timeLimit_)
+            const bool late = elapsed() > timeLimit_;  // each process's clock: decided together
+            if (exchange != nullptr ? exchange->any(late) : late)
             {
                 status = "scp: time limit";
                 outcome = SmoothingOutcome::TimeLimit;
@@ -319,35 +332,78 @@ namespace ompl_formation
             // Solve, propagate and steer each spacecraft's move into y.
             Trajectory y = x;
             const ZohDynamics &model = static_cast<const ZohDynamics &>(x.model());
-            parallelFor(n, threads,
-                        [&](unsigned int i)
-                        {
-                            solved[i] = 0;
-                            if (!programs[i])
-                                return;
-                            const InteriorPointQp::Solution s = solvers[i].solve(programs[i]->problem());
-                            // The step is propagated exactly and certified afterwards, so a solve stopped
-                            // at its iteration limit close to feasible is as good a proposal.
-                            const bool usable = s.status == InteriorPointQp::Status::Solved ||
-                                                (s.status == InteriorPointQp::Status::IterationLimit &&
-                                                 s.primalResidual <= 1e-6 && s.x.allFinite());
-                            if (!usable)
+            // A process whose solve threw must not leave the others waiting in the exchange: all
+            // learn of it there and end together.
+            std::exception_ptr failure;
+            try
+            {
+                parallelFor(n, threads,
+                            [&](unsigned int i)
                             {
-                                OMPL_DEBUG(
-                                    "scp: spacecraft %u: program %s after %d iterations (primal "
-                                    "residual %g, dual %g, gap %g)",
-                                    i, statusName(s.status).c_str(), s.iterations, s.primalResidual,
-                                    s.dualResidual, s.gap);
-                                return;
-                            }
-                            solved[i] = 1;
-                            predicted[i] = programs[i]->currentCost() - s.objective;
-                            use[i] = programs[i]->regionUse(s.x);
-                            programs[i]->writeInputs(s.x, y);
-                            propagate(y, i);
-                            if (model.steerToRest(y, i, goalPosition[i], goalAttitude[i]) > 1e-9)
                                 solved[i] = 0;
-                        });
+                                if (!programs[i] || !mine(i))
+                                    return;
+                                const InteriorPointQp::Solution s = solvers[i].solve(programs[i]->problem());
+                                // The step is propagated exactly and certified afterwards, so a solve stopped
+                                // at its iteration limit close to feasible is as good a proposal.
+                                const bool usable = s.status == InteriorPointQp::Status::Solved ||
+                                                    (s.status == InteriorPointQp::Status::IterationLimit &&
+                                                     s.primalResidual <= 1e-6 && s.x.allFinite());
+                                if (!usable)
+                                {
+                                    OMPL_DEBUG(
+                                        "scp: spacecraft %u: program %s after %d iterations (primal "
+                                        "residual %g, dual %g, gap %g)",
+                                        i, statusName(s.status).c_str(), s.iterations, s.primalResidual,
+                                        s.dualResidual, s.gap);
+                                    return;
+                                }
+                                solved[i] = 1;
+                                predicted[i] = programs[i]->currentCost() - s.objective;
+                                use[i] = programs[i]->regionUse(s.x);
+                                programs[i]->writeInputs(s.x, y);
+                                propagate(y, i);
+                                if (model.steerToRest(y, i, goalPosition[i], goalAttitude[i]) > 1e-9)
+                                    solved[i] = 0;
+                            });
+            }
+            catch (...)
+            {
+                if (exchange == nullptr)
+                    throw;
+                failure = std::current_exception();
+            }
+            if (exchange != nullptr)
+            {
+                if (exchange->any(failure != nullptr))
+                {
+                    if (failure)
+                        std::rethrow_exception(failure);
+                    throw std::runtime_error("ScpSmoother: another process's program failed");
+                }
+                // Per spacecraft: solved, predicted decrease, region use, then its moved samples.
+                std::vector<std::vector<double>> blocks(n);
+                for (unsigned int i = 0; i < n; ++i)
+                    if (programs[i] && mine(i))
+                    {
+                        blocks[i] = {static_cast<double>(solved[i]), predicted[i], use[i].first,
+                                     use[i].second};
+                        if (solved[i])
+                            appendSamples(y, i, blocks[i]);
+                    }
+                exchange->allGather(blocks);
+                for (unsigned int i = 0; i < n; ++i)
+                    if (programs[i] && !mine(i))
+                    {
+                        const std::vector<double> &b = blocks[i];
+                        assert(b.size() >= 4 && "a spacecraft's owner sent no result");
+                        solved[i] = b[0] != 0.0 ? 1 : 0;
+                        predicted[i] = b[1];
+                        use[i] = {b[2], b[3]};
+                        if (solved[i])
+                            readSamples(b.data() + 4, y, i);
+                    }
+            }
 
             // Keep the moves that lower the cost; then undo, until none is left, the moves of the
             // spacecraft of every constraint that is not proven over the whole motion.

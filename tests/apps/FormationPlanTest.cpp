@@ -341,3 +341,44 @@ TEST_CASE("formation-plan fails at once, before planning, on a locked or unusabl
     CHECK(r.code == 2);
     CHECK(r.err.find("planning with") == std::string::npos);
 }
+
+TEST_CASE("formation-plan --threads is checked", "[apps][hostile]")
+{
+    const fs::path dir = freshDir("threads");
+    for (const char *bad : {"-1", "1025", "two"})
+    {
+        const Run r = run(
+            scenarioPath("three_spacecraft") + " --threads " + bad + " --out " + (dir / "x").string(), dir);
+        INFO(bad << ": " << r.err);
+        CHECK(r.code == 2);
+        CHECK(r.err.find("--threads") != std::string::npos);
+        CHECK_FALSE(fs::exists(dir / "x"));
+    }
+}
+
+#ifdef FORMATION_MPIRUN
+TEST_CASE(
+    "formation-plan under mpirun -np 2: one smoothing shared by the ranks, the trajectory of one process",
+    "[apps]")
+{
+    // Each rank solves the programs of its own spacecraft (ScpSmoother with MpiSpacecraftExchange); rank
+    // 0 alone writes. The written trajectory is the single process's, byte for byte.
+    const fs::path dir = freshDir("mpi");
+    const std::string scenario = scenarioPath("formation_shape_change") + " --threads 1";
+    const Run alone = run(scenario + " --out " + (dir / "alone").string(), dir);
+    INFO(alone.err);
+    REQUIRE(alone.code == 0);
+    const std::string cmd = std::string(FORMATION_MPIRUN) + " --allow-run-as-root --oversubscribe -np 2 " +
+                            FORMATION_PLAN + " " + scenario + " --out " + (dir / "shared").string() + " 2> " +
+                            (dir / "mpi_stderr.txt").string() + " > /dev/null";
+    const int status = std::system(cmd.c_str());
+    INFO(readText(dir / "mpi_stderr.txt"));
+    REQUIRE(WIFEXITED(status));
+    REQUIRE(WEXITSTATUS(status) == 0);
+    CHECK(readText(dir / "shared" / "summary.json").find("\"processes\": 2") != std::string::npos);
+    CHECK(readText(dir / "alone" / "summary.json").find("\"processes\": 1") != std::string::npos);
+    const std::string trajectory = readText(dir / "alone" / "trajectory.csv");
+    CHECK(trajectory.size() > 1000);
+    CHECK(readText(dir / "shared" / "trajectory.csv") == trajectory);
+}
+#endif

@@ -1,6 +1,7 @@
 #include "benchmark/CampaignRanks.h"
 
-#include <cstdlib>
+#include "LauncherRanks.h"
+
 #include <filesystem>
 
 #ifdef FORMATION_WITH_MPI
@@ -9,29 +10,6 @@
 
 namespace ompl_formation::apps
 {
-#ifndef FORMATION_WITH_MPI
-    namespace
-    {
-        /** Rank and size from the first launcher whose pair of variables is set. */
-        void fromEnvironment(int &rank, int &size)
-        {
-            const char *pairs[][2] = {{"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE"},
-                                      {"PMI_RANK", "PMI_SIZE"},
-                                      {"SLURM_PROCID", "SLURM_NTASKS"}};
-            for (const auto &p : pairs)
-            {
-                const char *r = std::getenv(p[0]), *s = std::getenv(p[1]);
-                if (r != nullptr && s != nullptr && std::atoi(s) > 0)
-                {
-                    rank = std::atoi(r);
-                    size = std::atoi(s);
-                    return;
-                }
-            }
-        }
-    }  // namespace
-#endif
-
     CampaignRanks::CampaignRanks(int &argc, char **&argv)
     {
 #ifdef FORMATION_WITH_MPI
@@ -42,7 +20,9 @@ namespace ompl_formation::apps
 #else
         (void)argc;
         (void)argv;
-        fromEnvironment(rank_, size_);
+        const LauncherRanks launched = LauncherRanks::fromEnvironment();
+        rank_ = launched.rank;
+        size_ = launched.size;
 #endif
         if (size_ < 1 || rank_ < 0 || rank_ >= size_)
             rank_ = 0, size_ = 1;
