@@ -27,8 +27,9 @@ namespace ompl_formation
         /** \brief Whether spacecraft \a i is this process's to solve: i mod size() == rank(). */
         bool owns(unsigned int i) const { return i % size() == rank(); }
 
-        /** \brief On entry blocks[i] holds spacecraft i's data for the spacecraft this process owns (any
-            length, the others' entries are ignored); on return every entry holds its owner's data. */
+        /** \brief On entry blocks[i] holds item i's data for the items this process owns (owns(i): the
+            spacecraft, or any other indexed work split the same way; any length, the others' entries
+            are ignored); on return every entry holds its owner's data. */
         virtual void allGather(std::vector<std::vector<double>> &blocks) const = 0;
         /** \brief Whether \a flag is true in any process (a stop decision all must take together, such as
             a time limit read from each process's own clock). */

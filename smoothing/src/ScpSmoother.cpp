@@ -199,6 +199,49 @@ namespace ompl_formation
         // is taken on the same data in every process.
         const SpacecraftExchange *exchange = getExchange().get();
         const auto mine = [exchange](unsigned int i) { return exchange == nullptr || exchange->owns(i); };
+        // The constraints' certified bounds (each certified on its own, so they can be split): on the
+        // threads in contiguous slices, and with an exchange each process certifies its share (the
+        // constraints c with c mod size == rank) and all receive every bound.
+        const auto certifyHere =
+            [&](const Trajectory &t, const std::vector<const FormationConstraint *> &list)
+        {
+            const std::size_t slices = std::min<std::size_t>(threads, (list.size() + 63) / 64);
+            if (slices <= 1)
+                return getVerifier().certifiedMargins(t, list);
+            std::vector<std::vector<double>> parts(slices);
+            parallelFor(static_cast<unsigned int>(slices), threads,
+                        [&](unsigned int slice)
+                        {
+                            const auto from = list.begin() +
+                                              static_cast<std::ptrdiff_t>(slice * list.size() / slices),
+                                       to = list.begin() +
+                                            static_cast<std::ptrdiff_t>((slice + 1) * list.size() / slices);
+                            parts[slice] = getVerifier().certifiedMargins(t, {from, to});
+                        });
+            std::vector<double> bounds;
+            for (const std::vector<double> &part : parts)
+                bounds.insert(bounds.end(), part.begin(), part.end());
+            return bounds;
+        };
+        const auto certify = [&](const Trajectory &t, const std::vector<const FormationConstraint *> &list)
+        {
+            if (exchange == nullptr)
+                return certifyHere(t, list);
+            std::vector<const FormationConstraint *> share;
+            for (std::size_t c = 0; c < list.size(); ++c)
+                if (exchange->owns(static_cast<unsigned int>(c)))
+                    share.push_back(list[c]);
+            const std::vector<double> mineBounds = certifyHere(t, share);
+            std::vector<std::vector<double>> blocks(list.size());
+            for (std::size_t c = 0, next = 0; c < list.size(); ++c)
+                if (exchange->owns(static_cast<unsigned int>(c)))
+                    blocks[c] = {mineBounds[next++]};
+            exchange->allGather(blocks);
+            std::vector<double> bounds(list.size());
+            for (std::size_t c = 0; c < list.size(); ++c)
+                bounds[c] = blocks[c].at(0);
+            return bounds;
+        };
         if (exchange != nullptr && !exchange->same(checksum(x)))
             throw std::runtime_error(
                 "ScpSmoother: the processes start from different trajectories (each "
@@ -454,7 +497,7 @@ namespace ompl_formation
                     if (moved && affected)
                         toCheck.push_back(c.get());
                 }
-                const std::vector<double> bounds = getVerifier().certifiedMargins(y, toCheck);
+                const std::vector<double> bounds = certify(y, toCheck);
                 std::fill(touched.begin(), touched.end(), 0);
                 bool undone = false;
                 for (std::size_t c = 0; c < toCheck.size(); ++c)
