@@ -10,5 +10,6 @@ formation_add_module(planners
   src/PlannerRegistry.cpp
   src/PolytopeProjection.cpp
   src/PotentialConnector.cpp
-  src/RandomConnector.cpp)
+  src/RandomConnector.cpp
+  src/SparseGramFactor.cpp)
 target_link_libraries(ompl_formation_planners PUBLIC ompl_formation::spaces)

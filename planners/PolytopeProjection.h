@@ -2,6 +2,7 @@
 #define OMPL_FORMATION_PLANNERS_POLYTOPE_PROJECTION_
 
 #include "ompl_formation/planners/GramCholesky.h"
+#include "ompl_formation/planners/SparseGramFactor.h"
 #include "ompl_formation/spaces/ConstraintModel.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -68,6 +69,13 @@ namespace ompl_formation
         void setFactorLimit(std::size_t rows) { factorLimit_ = rows; }
         /** \brief See setFactorLimit(). */
         std::size_t getFactorLimit() const { return factorLimit_; }
+
+        /** \brief Changes of the passive set of a block above the dense limit kept in the Schur
+            complement of a SparseGramFactor before it is refactorized (default 64); 0: no sparse
+            factor, the dense GramCholesky of setFactorLimit() instead. */
+        void setSparseChanges(std::size_t changes) { sparseChanges_ = changes; }
+        /** \brief See setSparseChanges(). */
+        std::size_t getSparseChanges() const { return sparseChanges_; }
 
         /** \brief Projects \a p onto the intersection of \a halfSpaces into \a y; returns the number of
             active-set changes. An empty intersection gives the least-squares compromise of the
@@ -137,7 +145,10 @@ namespace ompl_formation
 
         double tolerance_{1e-12};
         std::size_t factorLimit_{2048};
-        bool useFactor_{false};
+        std::size_t sparseChanges_{64};
+        bool useFactor_{false}, useSparse_{false};
+        SparseGramFactor sparse_;
+        Eigen::VectorXd negatedC_;
         GramCholesky factor_;
         /** \brief The block's rows in factor_ in its order, and each row's position there (or none). */
         std::vector<std::size_t> factorRows_, positionOf_;

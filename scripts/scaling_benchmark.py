@@ -7,7 +7,8 @@ the planner's solve(), its path checked by the certified motion validator: "corr
       swarm_N files (scenarios/generate_large.py --swarm N; swarm_128 and swarm_256 are in
       scenarios/swarm/, the others are written into the work directory), RUNS seeds each; writes
       DIR/scaling.csv, docs/figures/scaling.png (log-log, with the fitted exponent) and prints a
-      Markdown table for docs/results.md.
+      Markdown table for docs/results.md (with each campaign's process CPU time per run, which the
+      shared machine's load does not inflate as it does the wall-clock times).
   scripts/scaling_benchmark.py compare --old OLD_BINARY [--runs 5] [--rounds 1] [--problems A,B] [--work DIR]
       the Table 3.1/3.2 problems and crossing/star_rotation 32 and 64, potential connector, RUNS
       seeds, the old binary and this build's alternately per problem, ROUNDS times (one run, the
@@ -22,6 +23,7 @@ import argparse
 import csv
 import math
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -47,8 +49,16 @@ def run_campaign(binary, name, scenario, runs, time_limit, work):
                 "run_count = %d\noutput = %s\nsave_paths = none\nseed = 1\n\n[planner]\n"
                 "potential = connectorrrt\npotential.connector = potential\n"
                 % (name, os.path.abspath(scenario), time_limit, runs, os.path.abspath(work)))
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     subprocess.run([binary, cfg, "--out", work, "-q"], check=True)
-    return parse_log(os.path.join(work, log))
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    runs_out = parse_log(os.path.join(work, log))
+    # The process's CPU time per run (set-up, OMPL's property sampling, solve, path checks): unlike
+    # the harness's wall-clock time it does not grow with the other engineers' load.
+    cpu = (after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime) / max(1, len(runs_out))
+    for r in runs_out:
+        r["cpu"] = cpu
+    return runs_out
 
 
 def parse_log(path):
@@ -70,7 +80,8 @@ def summary(runs):
     return {"median": statistics.median(times), "min": min(times), "max": max(times),
             "solved": sum(solved), "runs": len(runs),
             "iterations": [int(r["iterations"]) for r in runs],
-            "seeds": [int(r["seed"]) for r in runs]}
+            "seeds": [int(r["seed"]) for r in runs],
+            "cpu": statistics.mean(r.get("cpu", float("nan")) for r in runs)}
 
 
 def fit(points):
@@ -103,10 +114,11 @@ def scaling(args):
             n, s["median"], s["solved"], s["runs"], s["iterations"], " ".join(load())), file=sys.stderr)
     with open(os.path.join(args.work, "scaling.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["spacecraft", "constraints", "median_s", "min_s", "max_s", "solved", "runs", "iterations"])
+        w.writerow(["spacecraft", "constraints", "median_s", "min_s", "max_s", "solved", "runs", "iterations",
+                    "cpu_per_run_s"])
         for r in rows:
             w.writerow([r["n"], r["constraints"], "%.4f" % r["median"], "%.4f" % r["min"], "%.4f" % r["max"],
-                        r["solved"], r["runs"], " ".join(map(str, r["iterations"]))])
+                        r["solved"], r["runs"], " ".join(map(str, r["iterations"])), "%.3f" % r["cpu"]])
     print("load after:", " ".join(load()), file=sys.stderr)
     report(rows, args)
 
@@ -118,7 +130,8 @@ def read_csv(path):
             rows.append({"n": int(r["spacecraft"]), "constraints": int(r["constraints"]),
                          "median": float(r["median_s"]), "min": float(r["min_s"]), "max": float(r["max_s"]),
                          "solved": int(r["solved"]), "runs": int(r["runs"]),
-                         "iterations": [int(v) for v in r["iterations"].split()]})
+                         "iterations": [int(v) for v in r["iterations"].split()],
+                         "cpu": float(r.get("cpu_per_run_s") or "nan")})
     return rows
 
 
@@ -127,12 +140,13 @@ def report(rows, args):
     log-log figure (sizes with an unsolved run drawn hollow: their median is a time limit)."""
     fitted = [(r["n"], r["median"]) for r in rows if r["n"] >= args.fit_from and r["solved"] == r["runs"]]
     slope, intercept = fit(fitted) if len(fitted) >= 2 else (float("nan"), 0.0)
-    print("| spacecraft | constraints | median (s) | min-max (s) | solved | iterations per seed |")
-    print("| --- | --- | --- | --- | --- | --- |")
+    print("| spacecraft | constraints | median (s) | min-max (s) | solved | iterations per seed | "
+          "process CPU per run (s) |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
     for r in rows:
-        print("| %d | %d | %.3f | %.3f-%.3f | %d/%d | %s |" % (
+        print("| %d | %d | %.3f | %.3f-%.3f | %d/%d | %s | %.2f |" % (
             r["n"], r["constraints"], r["median"], r["min"], r["max"], r["solved"], r["runs"],
-            " ".join(map(str, r["iterations"]))))
+            " ".join(map(str, r["iterations"])), r["cpu"]))
     print("\nfitted exponent (every run solved, N >= %d: %s): %.2f"
           % (args.fit_from, ", ".join(str(n) for n, _ in fitted), slope))
     import matplotlib

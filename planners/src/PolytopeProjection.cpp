@@ -98,6 +98,12 @@ namespace ompl_formation
         // H_PP = A_P A_P^T per coordinate (memory: the products of passive rows that share a
         // coordinate); work proportional to the passive rows' entries, not the block's.
         const std::size_t s = block.rows.size();
+        if (useSparse_)
+        {
+            if (sparse_.update(passive) && sparse_.solve(negatedC_, z))
+                return;
+            useSparse_ = false;  // not positive definite in rounding: the dense factor's floors
+        }
         if (useFactor_ && solveFactored(block, passive, regularization, z))
             return;
         if (passiveColumns_.size() < block.coordinates)
@@ -307,6 +313,14 @@ namespace ompl_formation
         memoEntries_ = 0;
         // A crowd's passive set changes a row or a batch at a time: one factor updated in place.
         useFactor_ = batch && factorLimit_ > 0;
+        useSparse_ = batch && sparseChanges_ > 0;
+        if (useSparse_)
+        {
+            sparse_.reset({&block.rowStart, &block.rowEntries, &block.columnStart, &block.columnEntries},
+                          regularization);
+            sparse_.setChangeLimit(sparseChanges_);
+            negatedC_ = -block.c;
+        }
         factor_.clear();
         factorRows_.clear();
         positionOf_.assign(m, std::numeric_limits<std::size_t>::max());

@@ -143,7 +143,7 @@ TEST_CASE("a crowd: the many-at-once path gives the textbook projection, in memo
     CHECK(crowd.getStoredEntries() == 2u * 6u * hs.size());
 }
 
-TEST_CASE("a crowd's factor updated in place gives the projection of fresh factorizations", "[projection]")
+TEST_CASE("a crowd's factors updated in place give the projection of fresh factorizations", "[projection]")
 {
     // Three chains of 150 rows in one program, and every row repeated (dependent rows, as when two
     // near-identical linearizations bind): the crowd path with its updated factor against the same
@@ -153,21 +153,30 @@ TEST_CASE("a crowd's factor updated in place gives the projection of fresh facto
     const std::size_t single = hs.size();
     for (std::size_t k = 0; k < single; ++k)
         hs.push_back(hs[k]);
-    PolytopeProjection updated, fresh;
-    updated.setDenseLimit(16);
-    fresh.setDenseLimit(16);
+    // The dense factor (no sparse one), the sparse factor with its Schur complement (refactorized
+    // every 64 changes, and every 3), against fresh grouped factorizations (neither).
+    PolytopeProjection dense, sparse, sparseOften, fresh;
+    for (PolytopeProjection *q : {&dense, &sparse, &sparseOften, &fresh})
+        q->setDenseLimit(16);
+    dense.setSparseChanges(0);
+    sparseOften.setSparseChanges(3);
+    fresh.setSparseChanges(0);
     fresh.setFactorLimit(0);
-    Eigen::VectorXd y1, y2;
-    updated.project(p, hs, y1);
-    fresh.project(p, hs, y2);
-    CHECK(updated.getBlockCount() == 3u);
-    CHECK((y1 - y2).lpNorm<Eigen::Infinity>() < 1e-9);
-    for (const auto &h : hs)
+    Eigen::VectorXd y0;
+    fresh.project(p, hs, y0);
+    for (PolytopeProjection *q : {&dense, &sparse, &sparseOften})
     {
-        double ay = 0.0;
-        for (const auto &e : h.a)
-            ay += e.value * y1[static_cast<Eigen::Index>(e.index)];
-        CHECK(ay >= h.b - 1e-9);
+        Eigen::VectorXd y;
+        q->project(p, hs, y);
+        CHECK(q->getBlockCount() == 3u);
+        CHECK((y - y0).lpNorm<Eigen::Infinity>() < 1e-9);
+        for (const auto &h : hs)
+        {
+            double ay = 0.0;
+            for (const auto &e : h.a)
+                ay += e.value * y[static_cast<Eigen::Index>(e.index)];
+            CHECK(ay >= h.b - 1e-9);
+        }
     }
 }
 
