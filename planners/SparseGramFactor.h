@@ -109,6 +109,8 @@ namespace ompl_formation
         /** \brief The wanted passive set, the base's rows (ascending) and each row's base position. */
         std::vector<bool> passive_;
         std::vector<std::size_t> base_, basePosition_;
+        /** \brief The passive rows (ascending), and the rows where the passive set and the base differ. */
+        std::vector<std::size_t> passiveRows_, pending_;
         /** \brief Each row's position among changes_ (or none). */
         std::vector<std::size_t> changeOf_;
         std::vector<Change> changes_;

@@ -59,20 +59,25 @@ namespace ompl_formation
     {
         assert(passive.size() == rowCount_);
         passive_ = passive;
+        passiveRows_.clear();
+        pending_.clear();
+        for (std::size_t k = 0; k < rowCount_; ++k)
+        {
+            if (passive_[k])
+                passiveRows_.push_back(k);
+            if (passive_[k] != (basePosition_[k] != absent))
+                pending_.push_back(k);  // differs from the base: a change, held already or new
+        }
         if (!valid_)
             return refactor();
         // Changes that are undone leave the complement; the new ones join it unless too many.
         for (std::size_t i = changes_.size(); i-- > 0;)
             if (changes_[i].added != passive_[changes_[i].row])
                 dropChange(i);
-        std::size_t pending = 0;
-        for (std::size_t k = 0; k < rowCount_; ++k)
-            if (changeOf_[k] == absent && passive_[k] != (basePosition_[k] != absent))
-                ++pending;
-        if (changes_.size() + pending > changeLimit_)
+        if (pending_.size() > changeLimit_)
             return refactor();
-        for (std::size_t k = 0; k < rowCount_; ++k)
-            if (changeOf_[k] == absent && passive_[k] != (basePosition_[k] != absent))
+        for (const std::size_t k : pending_)
+            if (changeOf_[k] == absent)
                 addChange(k, passive_[k]);
         return true;
     }
@@ -84,13 +89,9 @@ namespace ompl_formation
         for (const Change &ch : changes_)
             changeOf_[ch.row] = absent;
         changes_.clear();
-        base_.clear();
-        for (std::size_t k = 0; k < rowCount_; ++k)
-            if (passive_[k])
-            {
-                basePosition_[k] = base_.size();
-                base_.push_back(k);
-            }
+        base_ = passiveRows_;
+        for (std::size_t i = 0; i < base_.size(); ++i)
+            basePosition_[base_[i]] = i;
         luCurrent_ = false;
         valid_ = false;
         ++factorizations_;
@@ -216,30 +217,28 @@ namespace ompl_formation
     {
         const auto &rs = *rows_.rowStart;
         const auto &re = *rows_.rowEntries;
-        for (std::size_t k = 0; k < rowCount_; ++k)
-            if (passive_[k] && z[static_cast<Eigen::Index>(k)] != 0.0)
+        for (const std::size_t k : passiveRows_)
+            if (z[static_cast<Eigen::Index>(k)] != 0.0)
                 for (std::size_t e = rs[k]; e < rs[k + 1]; ++e)
                     u_[static_cast<Eigen::Index>(re[e].index)] +=
                         z[static_cast<Eigen::Index>(k)] * re[e].value;
         double worst = 0.0, rhsNorm = 0.0, zNorm = 0.0, diagonal = regularization_;
-        for (std::size_t k = 0; k < rowCount_; ++k)
-            if (passive_[k])
+        for (const std::size_t k : passiveRows_)
+        {
+            double gz = regularization_ * z[static_cast<Eigen::Index>(k)], d = regularization_;
+            for (std::size_t e = rs[k]; e < rs[k + 1]; ++e)
             {
-                double gz = regularization_ * z[static_cast<Eigen::Index>(k)], d = regularization_;
-                for (std::size_t e = rs[k]; e < rs[k + 1]; ++e)
-                {
-                    gz += re[e].value * u_[static_cast<Eigen::Index>(re[e].index)];
-                    d += re[e].value * re[e].value;
-                }
-                worst = std::max(worst, std::abs(gz - rhs[static_cast<Eigen::Index>(k)]));
-                rhsNorm = std::max(rhsNorm, std::abs(rhs[static_cast<Eigen::Index>(k)]));
-                zNorm = std::max(zNorm, std::abs(z[static_cast<Eigen::Index>(k)]));
-                diagonal = std::max(diagonal, d);
+                gz += re[e].value * u_[static_cast<Eigen::Index>(re[e].index)];
+                d += re[e].value * re[e].value;
             }
-        for (std::size_t k = 0; k < rowCount_; ++k)
-            if (passive_[k])
-                for (std::size_t e = rs[k]; e < rs[k + 1]; ++e)
-                    u_[static_cast<Eigen::Index>(re[e].index)] = 0.0;
+            worst = std::max(worst, std::abs(gz - rhs[static_cast<Eigen::Index>(k)]));
+            rhsNorm = std::max(rhsNorm, std::abs(rhs[static_cast<Eigen::Index>(k)]));
+            zNorm = std::max(zNorm, std::abs(z[static_cast<Eigen::Index>(k)]));
+            diagonal = std::max(diagonal, d);
+        }
+        for (const std::size_t k : passiveRows_)
+            for (std::size_t e = rs[k]; e < rs[k + 1]; ++e)
+                u_[static_cast<Eigen::Index>(re[e].index)] = 0.0;
         const double scale = rhsNorm + diagonal * zNorm;
         return scale > 0.0 ? worst / scale : worst;
     }
