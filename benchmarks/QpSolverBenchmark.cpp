@@ -3,7 +3,9 @@
 // Per stage k: state x_k = (r, v) (6), thrust u_k (3), epigraph t_k >= |u_k| (3); x_{k+1} = Ad x_k + Bd u_k
 // (inputs held over the step), x_0 = 0 and x_K = (D, 0) fixed, |u| <= uMax, and a few half-spaces
 // n'r_k <= 1000 that never bind (the "many inactive rows" of the smoother's subproblems). The optimum is
-// 2 |D|_1 / ((K-1) dt) (smoothing/SmoothingCost.h, lowerBound), printed next to the solver's.
+// 2 |D|_1 / ((K-1) dt) (smoothing/SmoothingCost.h, lowerBound), printed next to the solver's. Each K is
+// solved side by side by the two KKT solvers (Settings::kktSolver SparseLdlt and StageRecursion), their
+// timed solves alternating.
 // A second table solves K = 50 with its rows and columns scaled by random powers of ten, with and
 // without the solver's Ruiz equilibration. Not a test: it times. Usage: qp-solver-benchmark [repeats (default
 // 20) [refinement steps (default: the solver's)]]
@@ -87,6 +89,9 @@ namespace
         problem.G.resize(static_cast<Eigen::Index>(h.size()), n);
         problem.G.setFromTriplets(g.begin(), g.end());
         problem.h = Eigen::Map<const Eigen::VectorXd>(h.data(), static_cast<Eigen::Index>(h.size()));
+        problem.stages.resize(n);
+        for (int j = 0; j < n; ++j)
+            problem.stages[j] = j / stageSize;
         return problem;
     }
 
@@ -120,8 +125,9 @@ namespace
     void scalingTable(double dt)
     {
         // Rows and columns scaled by 10^U(-spread, spread): x = diag(c) x', rows of A and G times r.
-        std::printf("\n| spread | equilibration rounds | status | iterations | objective | optimum |\n");
-        std::printf("|---|---|---|---|---|---|\n");
+        std::printf(
+            "\n| spread | equilibration rounds | KKT solver | status | iterations | objective | optimum |\n");
+        std::printf("|---|---|---|---|---|---|---|\n");
         std::mt19937 random(3);
         std::uniform_real_distribution<double> exponent(-1.0, 1.0);
         const int stages = 50;
@@ -145,16 +151,21 @@ namespace
             scaled.G = rowsG.asDiagonal() * base.G * cols.asDiagonal();
             scaled.h = rowsG.cwiseProduct(base.h);
             for (int rounds : {0, 10})
-            {
-                InteriorPointQp solver;
-                InteriorPointQp::Settings settings;
-                settings.equilibrationIterations = rounds;
-                solver.setSettings(settings);
-                const InteriorPointQp::Solution solution = solver.solve(scaled);
-                std::printf("| 1e%.0f | %d | %s | %d | %.8g | %.8g |\n", spread, rounds,
-                            statusName(solution.status).c_str(), solution.iterations, solution.objective,
-                            2.0 * distance.lpNorm<1>() / ((stages - 1) * dt));
-            }
+                for (const auto kind :
+                     {InteriorPointQp::KktSolver::SparseLdlt, InteriorPointQp::KktSolver::StageRecursion})
+                {
+                    InteriorPointQp solver;
+                    InteriorPointQp::Settings settings;
+                    settings.equilibrationIterations = rounds;
+                    settings.kktSolver = kind;
+                    solver.setSettings(settings);
+                    const InteriorPointQp::Solution solution = solver.solve(scaled);
+                    std::printf(
+                        "| 1e%.0f | %d | %s | %s | %d | %.8g | %.8g |\n", spread, rounds,
+                        kind == InteriorPointQp::KktSolver::SparseLdlt ? "sparse LDL'" : "stage recursion",
+                        statusName(solution.status).c_str(), solution.iterations, solution.objective,
+                        2.0 * distance.lpNorm<1>() / ((stages - 1) * dt));
+                }
         }
     }
 
@@ -176,37 +187,54 @@ namespace
         const int repeats = arguments.empty() ? 20 : number(arguments[0], "repeats", 1);
         const double dt = 1.0;
         std::printf(
-            "| K | n | p | m | status | iterations | objective | 2 |D|_1 / ((K-1) dt) | first solve (ms) "
-            "| median solve, cached analysis (ms) | median / K (us) |\n");
-        std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+            "| K | n | p | m | 2 |D|_1 / ((K-1) dt) | KKT solver | status | iterations | objective | first "
+            "solve "
+            "(ms) | median solve, cached analysis (ms) | median / K (us) | sparse median / this median |\n");
+        std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        const InteriorPointQp::KktSolver kinds[] = {InteriorPointQp::KktSolver::SparseLdlt,
+                                                    InteriorPointQp::KktSolver::StageRecursion};
+        const char *names[] = {"sparse LDL'", "stage recursion"};
         for (int stages : {25, 50, 100, 200, 400, 800})
         {
             // The distance grows with K so that the bang-off-bang pushes stay inside |u| <= uMax = 1.
             const Eigen::Vector3d distance = 0.05 * stages * Eigen::Vector3d(1.0, -2.0, 0.5);
             const InteriorPointQp::Problem problem = fuelProblem(stages, dt, distance, 1.0);
-            InteriorPointQp solver;
-            InteriorPointQp::Settings settings;
-            if (arguments.size() > 1)
-                settings.refinementSteps = number(arguments[1], "refinement steps", 0);
-            solver.setSettings(settings);
-            double start = cpuSeconds();
-            InteriorPointQp::Solution solution = solver.solve(problem);
-            const double first = cpuSeconds() - start;
-            std::vector<double> times;
-            for (int r = 0; r < repeats; ++r)
+            InteriorPointQp solvers[2];
+            InteriorPointQp::Solution solutions[2];
+            double first[2];
+            std::vector<double> times[2];
+            for (int s = 0; s < 2; ++s)
             {
-                start = cpuSeconds();
-                solution = solver.solve(problem);
-                times.push_back(cpuSeconds() - start);
+                InteriorPointQp::Settings settings;
+                if (arguments.size() > 1)
+                    settings.refinementSteps = number(arguments[1], "refinement steps", 0);
+                settings.kktSolver = kinds[s];
+                solvers[s].setSettings(settings);
+                const double start = cpuSeconds();
+                solutions[s] = solvers[s].solve(problem);
+                first[s] = cpuSeconds() - start;
             }
-            std::nth_element(times.begin(), times.begin() + repeats / 2, times.end());
-            const double median = times[repeats / 2];
-            std::printf("| %d | %ld | %ld | %ld | %s | %d | %.6f | %.6f | %.2f | %.2f | %.1f |\n", stages,
-                        static_cast<long>(problem.q.size()), static_cast<long>(problem.b.size()),
-                        static_cast<long>(problem.h.size()), statusName(solution.status).c_str(),
-                        solution.iterations, solution.objective,
-                        2.0 * distance.lpNorm<1>() / ((stages - 1) * dt), 1e3 * first, 1e3 * median,
-                        1e6 * median / stages);
+            for (int r = 0; r < repeats; ++r)
+                for (int s = 0; s < 2; ++s)
+                {
+                    const double start = cpuSeconds();
+                    solutions[s] = solvers[s].solve(problem);
+                    times[s].push_back(cpuSeconds() - start);
+                }
+            double medians[2];
+            for (int s = 0; s < 2; ++s)
+            {
+                std::nth_element(times[s].begin(), times[s].begin() + repeats / 2, times[s].end());
+                medians[s] = times[s][repeats / 2];
+            }
+            for (int s = 0; s < 2; ++s)
+                std::printf(
+                    "| %d | %ld | %ld | %ld | %.6f | %s | %s | %d | %.6f | %.2f | %.3f | %.1f | %.2f |\n",
+                    stages, static_cast<long>(problem.q.size()), static_cast<long>(problem.b.size()),
+                    static_cast<long>(problem.h.size()), 2.0 * distance.lpNorm<1>() / ((stages - 1) * dt),
+                    names[s], statusName(solutions[s].status).c_str(), solutions[s].iterations,
+                    solutions[s].objective, 1e3 * first[s], 1e3 * medians[s], 1e6 * medians[s] / stages,
+                    medians[0] / medians[s]);
         }
         scalingTable(dt);
         return 0;

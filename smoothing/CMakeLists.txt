@@ -13,6 +13,7 @@ formation_add_module(smoothing
   src/SlpSmoother.cpp
   src/ScpSmoother.cpp
   src/ScpSubproblem.cpp
+  src/StageKktSolver.cpp
   src/Smoother.cpp
   src/SmootherRegistry.cpp
   src/SmoothingProgram.cpp

@@ -52,8 +52,14 @@ namespace ompl_formation
         r = max(100 delta, 1e-13 max|K_ii|, 1e-12), 100 r and 10^4 r, or an iterate is not finite. Never
        throws on numerical trouble.
 
+        With a stage map (Problem::stages) and Settings::kktSolver Automatic or StageRecursion the same
+        regularized matrix is factorized instead by a block-tridiagonal recursion with dense blocks per
+        stage (the Riccati recursion of Rao, Wright & Rawlings 1998 as a block LDL'; private
+        StageKktSolver), the same retries of the regularization and the same refinement.
+
         The symbolic analysis (ordering, elimination tree, index maps) is cached in the object and
-        reused by every solve() whose P, A, G have the same dimensions and sparsity patterns. Such a
+        reused by every solve() whose P, A, G (and stage map) have the same dimensions and sparsity
+        patterns. Such a
         solve() allocates its copies of the problem and the Solution, and per iteration only the
         outer-index array Eigen's factorize() makes (measured: 25 allocations for 16 iterations at
         K = 100 of qp-solver-benchmark); Eigen's factorization work arrays go to the heap instead of
@@ -90,6 +96,19 @@ namespace ompl_formation
             Eigen::SparseMatrix<double> G;
             /** \brief m. */
             Eigen::VectorXd h;
+            /** \brief Optional stage map: the stage (>= 0) of each of the n variables, for a
+                stage-structured problem (every entry of P and every row of G within one stage, every row
+                of A within stages k and k+1), which the stage recursion (Settings::kktSolver) solves in
+                time linear in the number of stages. Empty (the default): no structure. */
+            std::vector<int> stages;
+        };
+
+        /** \brief How the KKT system of each iteration is factorized. */
+        enum class KktSolver
+        {
+            Automatic,      ///< StageRecursion when Problem::stages is given, SparseLdlt otherwise
+            SparseLdlt,     ///< Eigen's SimplicialLDLT in an AMD order (ignores Problem::stages)
+            StageRecursion  ///< the block-tridiagonal (Riccati) recursion; needs Problem::stages
         };
 
         /** \brief How solve() ended; see the class description for the tests. */
@@ -123,6 +142,9 @@ namespace ompl_formation
             int equilibrationIterations{10};
             /** \brief Relative tolerance eps of the infeasibility certificates; default 1e-8. */
             double infeasibilityTolerance{1e-8};
+            /** \brief The linear solver of the KKT systems; default Automatic (the stage recursion for a
+                problem with a stage map). */
+            KktSolver kktSolver{KktSolver::Automatic};
         };
 
         /** \brief The result of solve(), in the original (unscaled) problem. */
@@ -158,7 +180,8 @@ namespace ompl_formation
         const Settings &getSettings() const { return settings_; }
 
         /** \brief Solves \a problem. \throws std::invalid_argument when the dimensions are inconsistent,
-            P is not symmetric or an entry is not finite (the message names the field). */
+            P is not symmetric or an entry is not finite (the message names the field), or the stage
+            recursion is asked for without a stage map or with one the matrices do not follow. */
         Solution solve(const Problem &problem);
 
       private:
@@ -166,17 +189,20 @@ namespace ompl_formation
         struct Structure
         {
             int n{-1}, p{-1}, m{-1};
-            std::vector<int> pOuter, pInner, aOuter, aInner, gOuter, gInner;
+            bool staged{false};
+            std::vector<int> pOuter, pInner, aOuter, aInner, gOuter, gInner, stages;
         };
 
         void checkAndScale(const Problem &problem);
+        bool useStages(const Problem &problem) const;
         void equilibrate(int rounds);
         bool sameStructure() const;
         void analyze();
         bool factorize();
         void assemble();
         void solveKkt(const Eigen::VectorXd &rhs, Eigen::VectorXd &solution, int refinementSteps);
-        void multiplyUnregularized(const Eigen::VectorXd &u, Eigen::VectorXd &result) const;
+        void multiplyUnregularized(const Eigen::VectorXd &u, Eigen::VectorXd &result);
+        void solveRegularized(const Eigen::VectorXd &rhs, Eigen::VectorXd &solution);
         void newtonStep(const Eigen::VectorXd &rsz, int refinementSteps);
         void computeResiduals();
         bool finite() const;
@@ -196,11 +222,13 @@ namespace ompl_formation
         // entries and of the G'WG terms (row g, G value positions e1, e2).
         Structure structure_;
         Eigen::SparseMatrix<double> kkt_;
-        struct Factorization;  // Eigen's SimplicialLDLT, which can be neither copied nor moved
+        struct Factorization;  // Eigen's SimplicialLDLT (cannot be copied or moved) or the stage recursion
         std::unique_ptr<Factorization> factorization_;
         std::vector<int> perm_, diagPos_, pPos_, aPos_, gwgPos_, gwgRow_, gwgE1_, gwgE2_;
         Eigen::VectorXd regularizationSign_;  // +1 for x, -1 for y, permuted
         bool analyzed_{false};
+        bool staged_{false};       // the stage recursion (in the problem's order: perm_ = identity)
+        std::vector<int> stages_;  // the stage map of the problem being solved
         double delta_{0.0};
 
         // Iterates, residuals, directions and work vectors (scaled problem).

@@ -1,5 +1,7 @@
 #include "ompl_formation/smoothing/InteriorPointQp.h"
 
+#include "StageKktSolver.h"
+
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 
@@ -141,6 +143,7 @@ namespace ompl_formation
     {
         // Natural ordering: kkt_ is assembled already permuted, so factorize() reads it in place.
         Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt;
+        StageKktSolver stages;
     };
 
     InteriorPointQp::InteriorPointQp() : factorization_(std::make_unique<Factorization>()) {}
@@ -203,6 +206,20 @@ namespace ompl_formation
                     "InteriorPointQp: Problem.P must be symmetric with both triangles "
                     "stored");
         }
+        if (!problem.stages.empty() && static_cast<Eigen::Index>(problem.stages.size()) != n)
+            throw std::invalid_argument(
+                "InteriorPointQp: Problem.stages must be empty or have n = " + std::to_string(n) +
+                " entries, got " + std::to_string(problem.stages.size()));
+        if (std::any_of(problem.stages.begin(), problem.stages.end(), [](int stage) { return stage < 0; }))
+            throw std::invalid_argument("InteriorPointQp: Problem.stages must be >= 0");
+        if (settings_.kktSolver == KktSolver::StageRecursion && problem.stages.empty())
+            throw std::invalid_argument(
+                "InteriorPointQp: Settings.kktSolver StageRecursion needs Problem.stages");
+        staged_ = useStages(problem);
+        if (staged_)
+            stages_ = problem.stages;
+        else
+            stages_.clear();
         q_ = problem.q;
         b_ = problem.b;
         h_ = problem.h;
@@ -214,6 +231,11 @@ namespace ompl_formation
         eg_.setOnes(m);
         c_ = 1.0;
         equilibrate(settings_.equilibrationIterations);
+    }
+
+    bool InteriorPointQp::useStages(const Problem &problem) const
+    {
+        return settings_.kktSolver != KktSolver::SparseLdlt && !problem.stages.empty();
     }
 
     void InteriorPointQp::equilibrate(int rounds)
@@ -268,9 +290,9 @@ namespace ompl_formation
             return cached.size() == static_cast<std::size_t>(matrix.outerSize() + 1) &&
                    std::equal(cached.begin(), cached.end(), matrix.outerIndexPtr());
         };
-        return s.n == q_.size() && s.p == b_.size() && s.m == h_.size() && sameOuter(s.pOuter, P_) &&
-               same(s.pInner, P_) && sameOuter(s.aOuter, A_) && same(s.aInner, A_) &&
-               sameOuter(s.gOuter, G_) && same(s.gInner, G_);
+        return s.n == q_.size() && s.p == b_.size() && s.m == h_.size() && s.staged == staged_ &&
+               s.stages == stages_ && sameOuter(s.pOuter, P_) && same(s.pInner, P_) &&
+               sameOuter(s.aOuter, A_) && same(s.aInner, A_) && sameOuter(s.gOuter, G_) && same(s.gInner, G_);
     }
 
     void InteriorPointQp::analyze()
@@ -287,6 +309,21 @@ namespace ompl_formation
         structure_.aInner = copyIndices(A_.innerIndexPtr(), A_.nonZeros());
         structure_.gOuter = copyIndices(G_.outerIndexPtr(), G_.outerSize() + 1);
         structure_.gInner = copyIndices(G_.innerIndexPtr(), G_.nonZeros());
+        structure_.staged = staged_;
+        structure_.stages = stages_;
+        if (staged_)
+        {
+            // The recursion works in the problem's order.
+            analyzed_ = false;
+            structure_.n = -1;  // until the analysis succeeds (it throws on a map the matrices break)
+            factorization_->stages.analyze(stages_, P_, A_, G_);
+            structure_.n = n;
+            perm_.resize(size);
+            for (int i = 0; i < size; ++i)
+                perm_[i] = i;
+            analyzed_ = true;
+            return;
+        }
 
         // G by rows: for row g, the value positions of its entries and their columns.
         std::vector<int> rowStart(m + 1, 0), rowEntry(G_.nonZeros()), rowColumn(G_.nonZeros());
@@ -410,14 +447,27 @@ namespace ompl_formation
         // relative to that entry.
         const int n = static_cast<int>(q_.size());
         const double base = settings_.regularization;
-        assemble();
         double largest = 0.0;
-        for (int position : diagPos_)
-            largest = std::max(largest, std::abs(kkt_.valuePtr()[position]));
+        if (staged_)
+            largest = factorization_->stages.assemble(P_, G_, w_);
+        else
+        {
+            assemble();
+            for (int position : diagPos_)
+                largest = std::max(largest, std::abs(kkt_.valuePtr()[position]));
+        }
         const double retry = std::max({100.0 * base, 1e-13 * largest, 1e-12});
         double applied = 0.0;
         for (double delta : {base, retry, 100.0 * retry, 1e4 * retry})
         {
+            if (staged_)
+            {
+                // Two Cholesky factorizations a stage: a success is the quasi-definite inertia.
+                delta_ = delta;
+                if (factorization_->stages.factorize(delta))
+                    return true;
+                continue;
+            }
             for (std::size_t i = 0; i < diagPos_.size(); ++i)
                 kkt_.valuePtr()[diagPos_[i]] += static_cast<int>(i) < n ? delta - applied : applied - delta;
             applied = delta_ = delta;
@@ -440,8 +490,30 @@ namespace ompl_formation
         return false;
     }
 
-    void InteriorPointQp::multiplyUnregularized(const Eigen::VectorXd &u, Eigen::VectorXd &result) const
+    void InteriorPointQp::solveRegularized(const Eigen::VectorXd &rhs, Eigen::VectorXd &solution)
     {
+        if (staged_)
+            factorization_->stages.solve(rhs, solution);
+        else
+            solution = factorization_->ldlt.solve(rhs);
+    }
+
+    void InteriorPointQp::multiplyUnregularized(const Eigen::VectorXd &u, Eigen::VectorXd &result)
+    {
+        if (staged_)
+        {
+            // [P + G'WG, A'; A, 0] u from the sparse matrices (perm_ is the identity).
+            const Eigen::Index n = q_.size();
+            result.setZero();
+            multiplyAdd(P_, u.data(), result.data());
+            multiplyTransposedAdd(A_, u.data() + n, result.data());
+            workM2_.setZero();
+            multiplyAdd(G_, u.data(), workM2_.data());
+            workM2_.array() *= w_.array();
+            multiplyTransposedAdd(G_, workM2_.data(), result.data());
+            multiplyAdd(A_, u.data(), result.data() + n);
+            return;
+        }
         // kkt_ holds the upper triangle of K + delta_ diag(I, -I) in the permuted order.
         const int *outer = kkt_.outerIndexPtr();
         const int *inner = kkt_.innerIndexPtr();
@@ -468,7 +540,7 @@ namespace ompl_formation
         const Eigen::Index size = rhs.size();
         for (Eigen::Index i = 0; i < size; ++i)
             permIn_[perm_[i]] = rhs[i];
-        permOut_ = factorization_->ldlt.solve(permIn_);
+        solveRegularized(permIn_, permOut_);
         if (refinementSteps > 0)
         {
             multiplyUnregularized(permOut_, res_);
@@ -478,7 +550,7 @@ namespace ompl_formation
             const double floor = 1e-12 * (1.0 + infNorm(permIn_));
             for (int step = 0; step < refinementSteps && residual > floor; ++step)
             {
-                trial_ = factorization_->ldlt.solve(res_);
+                solveRegularized(res_, trial_);
                 trial_ += permOut_;
                 multiplyUnregularized(trial_, corr_);
                 corr_ = permIn_ - corr_;
@@ -558,6 +630,8 @@ namespace ompl_formation
         }
         if (!analyzed_ || !sameStructure())
             analyze();
+        if (staged_)
+            factorization_->stages.loadEqualities(A_);
         const Eigen::Index n = q_.size(), p = b_.size(), m = h_.size(), size = n + p;
         for (Eigen::VectorXd *v : {&x_, &dx_, &px_, &aty_, &gtz_, &rd_, &workN_, &lastStep_})
             v->setZero(n);

@@ -202,6 +202,7 @@ namespace ompl_formation
         {
             const int sigma = numVariables_ + static_cast<int>(shortfallPenalty_.size());
             shortfallPenalty_.push_back(penalty);
+            shortfallStage_.push_back(static_cast<int>(k));
             terms.emplace_back(sigma, -1.0);
             addInequality({{sigma, -1.0}}, 0.0);
             addInequality({{sigma, 1.0}}, shortfall);
@@ -242,6 +243,10 @@ namespace ompl_formation
         qp.G.setFromTriplets(inequalities_.begin(), inequalities_.end());
         qp.h = Eigen::Map<const Eigen::VectorXd>(inequalityBounds_.data(),
                                                  static_cast<Eigen::Index>(inequalityBounds_.size()));
+        qp.stages.resize(n);
+        for (int j = 0; j < numVariables_; ++j)
+            qp.stages[j] = j / stride_;
+        std::copy(shortfallStage_.begin(), shortfallStage_.end(), qp.stages.begin() + numVariables_);
         return qp;
     }
 

@@ -55,7 +55,9 @@ namespace ompl_formation
         void addPointRow(unsigned int k, const Eigen::Matrix<double, 6, 1> &g, double b,
                          double shortfall = 0.0, double penalty = 0.0);
 
-        /** \brief The QP (InteriorPointQp's form). */
+        /** \brief The QP (InteriorPointQp's form), with its stage map: stage k holds the variables of
+            point k and step k and the shortfalls of the elastic rows at point k (every inequality row
+            touches one stage, the dynamics rows stages k and k+1). */
         InteriorPointQp::Problem problem() const;
         /** \brief The variables of spacecraft i's motion in \a trajectory (same steps): its states,
             phi(k) the rotation vector from the current attitude to its attitude, its inputs, with L1
@@ -90,8 +92,10 @@ namespace ompl_formation
         double positionRegion_, attitudeRegion_, currentCost_{0.0};
         std::vector<Eigen::Triplet<double>> equalities_, inequalities_;
         std::vector<double> equalityValues_, inequalityBounds_;
-        /** The penalties of the elastic rows' shortfall variables (after the stages). */
+        /** The penalties of the elastic rows' shortfall variables (numbered after the stages) and the
+            stages they belong to (their rows' points). */
         std::vector<double> shortfallPenalty_;
+        std::vector<int> shortfallStage_;
     };
 }  // namespace ompl_formation
 

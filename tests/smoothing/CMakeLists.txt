@@ -19,3 +19,5 @@ formation_add_test(test_smoothing_interior_point_qp InteriorPointQpTest.cpp)
 # ScpSubproblem is private to the smoothing module: its test reads smoothing/src.
 formation_add_test(test_smoothing_scp_subproblem ScpSubproblemTest.cpp)
 target_include_directories(test_smoothing_scp_subproblem PRIVATE ${PROJECT_SOURCE_DIR}/smoothing/src)
+formation_add_test(test_smoothing_stage_kkt StageKktSolverTest.cpp)
+target_include_directories(test_smoothing_stage_kkt PRIVATE ${PROJECT_SOURCE_DIR}/smoothing/src)

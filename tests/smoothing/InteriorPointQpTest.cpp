@@ -388,6 +388,78 @@ TEST_CASE("InteriorPointQp attains the L1 fuel bound of a rest-to-rest double in
     CHECK(solution.objective == Approx(12.0 / 9.5).margin(1e-6));
 }
 
+TEST_CASE("InteriorPointQp's stage recursion solves as its sparse LDL' does", "[smoothing][qp]")
+{
+    // The fuel bound above (K = 20, D = (3, 4, 12), dt = 0.5: cost 4) with its stage map (stage k holds
+    // r_k, v_k, u_k, t_k; stage K holds r_K, v_K), by both linear solvers on one object and on fresh ones.
+    InteriorPointQp::Problem problem = doubleIntegrator(20, 0.5, Eigen::Vector3d(3.0, 4.0, 12.0), 10.0, 4);
+    problem.stages.resize(problem.q.size());
+    for (Eigen::Index j = 0; j < problem.q.size(); ++j)
+        problem.stages[j] = static_cast<int>(j / 12);
+    std::vector<InteriorPointQp::Solution> solutions;
+    InteriorPointQp shared = tightSolver();
+    for (const auto kind :
+         {InteriorPointQp::KktSolver::SparseLdlt, InteriorPointQp::KktSolver::StageRecursion,
+          InteriorPointQp::KktSolver::Automatic, InteriorPointQp::KktSolver::SparseLdlt})
+    {
+        InteriorPointQp::Settings settings = shared.getSettings();
+        settings.kktSolver = kind;
+        shared.setSettings(settings);
+        solutions.push_back(shared.solve(problem));
+        InteriorPointQp fresh;
+        fresh.setSettings(settings);
+        solutions.push_back(fresh.solve(problem));
+    }
+    for (const InteriorPointQp::Solution &solution : solutions)
+    {
+        REQUIRE(solution.status == Status::Solved);
+        CHECK(solution.objective == Approx(4.0).margin(1e-6));
+        CHECK((solution.x - solutions[0].x).lpNorm<Eigen::Infinity>() < 1e-5);
+        requireKkt(problem, solution, 1e-7);
+    }
+
+    // A QP in closed form: the projection on a box, one variable a stage (x = clamp(c, l, u)).
+    InteriorPointQp::Problem box;
+    box.P = identity(3);
+    box.q = -vector({2.0, -3.0, 0.5});
+    box.G = sparse(6, 3, {{0, 0, 1.0}, {1, 1, 1.0}, {2, 2, 1.0}, {3, 0, -1.0}, {4, 1, -1.0}, {5, 2, -1.0}});
+    box.h = vector({1.0, 1.0, 1.0, 1.0, 1.0, 1.0});
+    box.stages = {0, 1, 2};
+    InteriorPointQp staged = tightSolver();
+    const InteriorPointQp::Solution projection = staged.solve(box);
+    REQUIRE(projection.status == Status::Solved);
+    CHECK((projection.x - vector({1.0, -1.0, 0.5})).lpNorm<Eigen::Infinity>() < 1e-7);
+    CHECK(projection.z[0] == Approx(1.0).margin(1e-7));  // 2 - 1
+    CHECK(projection.z[4] == Approx(2.0).margin(1e-7));  // -1 - (-3)
+}
+
+TEST_CASE("InteriorPointQp rejects a stage map it cannot use", "[smoothing][qp]")
+{
+    InteriorPointQp solver;
+    InteriorPointQp::Problem problem;
+    problem.P = identity(3);
+    problem.q = vector({1.0, 2.0, 3.0});
+    problem.A = sparse(1, 3, {{0, 0, 1.0}, {0, 2, 1.0}});
+    problem.b = vector({1.0});
+    problem.stages = {0, 1};
+    CHECK_THROWS_WITH(solver.solve(problem), Catch::Contains("Problem.stages"));
+    problem.stages = {0, -1, 1};
+    CHECK_THROWS_WITH(solver.solve(problem), Catch::Contains(">= 0"));
+    problem.stages = {0, 1, 2};  // the row of A spans stages 0 and 2
+    CHECK_THROWS_WITH(solver.solve(problem), Catch::Contains("two consecutive stages"));
+    problem.stages = {0, 1, 1};
+    CHECK(solver.solve(problem).status == Status::Solved);
+    problem.stages.clear();
+    InteriorPointQp::Settings settings;
+    settings.kktSolver = InteriorPointQp::KktSolver::StageRecursion;
+    solver.setSettings(settings);
+    CHECK_THROWS_WITH(solver.solve(problem), Catch::Contains("needs Problem.stages"));
+    settings.kktSolver = InteriorPointQp::KktSolver::SparseLdlt;
+    solver.setSettings(settings);
+    problem.stages = {0, 1, 2};  // ignored by the sparse LDL'
+    CHECK(solver.solve(problem).status == Status::Solved);
+}
+
 TEST_CASE("InteriorPointQp certifies primal infeasibility", "[smoothing][qp]")
 {
     InteriorPointQp solver;

@@ -108,3 +108,41 @@ TEST_CASE("ScpSubproblem: a control point row reads the middle of the step's par
     program->addControlPointRow(11, 2, a, 0.0);
     CHECK(program->problem().G.rows() == rows);
 }
+
+TEST_CASE("ScpSubproblem: its stage map gives the sparse LDL' solution by the stage recursion", "[smoothing]")
+{
+    // The program about the tumbling motion, moved towards another end (so that the solution is not the
+    // current point), with a control point row and an elastic point row (its shortfall in stage 5).
+    const Trajectory t = tumbling();
+    const auto &model = static_cast<const ZohDynamics &>(t.model());
+    for (const CostType cost : {CostType::L1, CostType::Quadratic})
+    {
+        ScpSubproblem program(t, 0, model.integrator(), cost,
+                              t.at(12, 0).position + Eigen::Vector3d(0.5, 0, 0), t.at(12, 0).attitude,
+                              Eigen::Vector3d::Constant(-50.0), Eigen::Vector3d::Constant(50.0), 10.0, 1.0);
+        const Eigen::Vector3d a(0.6, 0.0, 0.8);
+        program.addControlPointRow(3, 1, a, a.dot(t.at(3, 0).position + 0.25 * t.at(3, 0).velocity));
+        Eigen::Matrix<double, 6, 1> g;
+        g << 1.0, 0.0, 0.0, 0.0, 0.0, 0.0;
+        program.addPointRow(5, g, 0.2, 0.5, 10.0);
+        const InteriorPointQp::Problem qp = program.problem();
+        REQUIRE(qp.stages.size() == static_cast<std::size_t>(qp.q.size()));
+        CHECK(qp.stages.back() == 5);             // the shortfall
+        CHECK(qp.stages[qp.q.size() - 2] == 12);  // w(K)
+        std::vector<InteriorPointQp::Solution> solutions;
+        for (const auto kind :
+             {InteriorPointQp::KktSolver::SparseLdlt, InteriorPointQp::KktSolver::StageRecursion})
+        {
+            InteriorPointQp solver;
+            InteriorPointQp::Settings settings;
+            settings.kktSolver = kind;
+            solver.setSettings(settings);
+            solutions.push_back(solver.solve(qp));
+            REQUIRE(solutions.back().status == InteriorPointQp::Status::Solved);
+        }
+        const double scale = 1.0 + solutions[0].x.lpNorm<Eigen::Infinity>();
+        CHECK((solutions[1].x - solutions[0].x).lpNorm<Eigen::Infinity>() < 1e-5 * scale);
+        CHECK(solutions[1].objective == Approx(solutions[0].objective).epsilon(1e-6));
+        CHECK(equalityResidual(qp, solutions[1].x) < 1e-7);
+    }
+}
