@@ -17,6 +17,7 @@ formation_add_module(smoothing
   src/Smoother.cpp
   src/SmootherRegistry.cpp
   src/SmoothingProgram.cpp
+  src/SparseRowIndex.cpp
   src/IpoptSmoothingNlp.cpp
   src/StepInputs.cpp
   src/SmoothingCost.cpp

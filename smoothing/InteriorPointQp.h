@@ -142,9 +142,10 @@ namespace ompl_formation
             int equilibrationIterations{10};
             /** \brief Relative tolerance eps of the infeasibility certificates; default 1e-8. */
             double infeasibilityTolerance{1e-8};
-            /** \brief The linear solver of the KKT systems; default Automatic (the stage recursion for a
-                problem with a stage map). */
-            KktSolver kktSolver{KktSolver::Automatic};
+            /** \brief The linear solver of the KKT systems; default SparseLdlt: on ScpSubproblem's
+                programs and qp-solver-benchmark's problem, sparse within their stages, the stage
+                recursion measured 3-6 times slower (docs/results.md, "InteriorPointQp"). */
+            KktSolver kktSolver{KktSolver::SparseLdlt};
         };
 
         /** \brief The result of solve(), in the original (unscaled) problem. */

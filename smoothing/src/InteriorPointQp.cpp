@@ -1,5 +1,6 @@
 #include "ompl_formation/smoothing/InteriorPointQp.h"
 
+#include "SparseRowIndex.h"
 #include "StageKktSolver.h"
 
 #include <Eigen/OrderingMethods>
@@ -326,21 +327,8 @@ namespace ompl_formation
         }
 
         // G by rows: for row g, the value positions of its entries and their columns.
-        std::vector<int> rowStart(m + 1, 0), rowEntry(G_.nonZeros()), rowColumn(G_.nonZeros());
-        for (int e = 0; e < G_.nonZeros(); ++e)
-            ++rowStart[G_.innerIndexPtr()[e] + 1];
-        for (int g = 0; g < m; ++g)
-            rowStart[g + 1] += rowStart[g];
-        {
-            std::vector<int> next(rowStart.begin(), rowStart.end() - 1);
-            for (int j = 0; j < n; ++j)
-                for (int e = G_.outerIndexPtr()[j]; e < G_.outerIndexPtr()[j + 1]; ++e)
-                {
-                    const int slot = next[G_.innerIndexPtr()[e]]++;
-                    rowEntry[slot] = e;
-                    rowColumn[slot] = j;
-                }
-        }
+        const SparseRowIndex gRows(G_);
+        const std::vector<int> &rowStart = gRows.start, &rowEntry = gRows.entry, &rowColumn = gRows.column;
 
         // The lower triangle of the pattern in the original order, then a fill-reducing order of it.
         using Triplet = Eigen::Triplet<double, int>;

@@ -1,5 +1,7 @@
 #include "StageKktSolver.h"
 
+#include "SparseRowIndex.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -71,19 +73,8 @@ namespace ompl_formation
             }
 
         // G by rows, then the pairs of entries of each row.
-        std::vector<int> rowStart(m + 1, 0), rowEntry(G.nonZeros()), rowColumn(G.nonZeros());
-        for (int e = 0; e < G.nonZeros(); ++e)
-            ++rowStart[G.innerIndexPtr()[e] + 1];
-        for (int g = 0; g < m; ++g)
-            rowStart[g + 1] += rowStart[g];
-        std::vector<int> next(rowStart.begin(), rowStart.end() - 1);
-        for (int j = 0; j < n; ++j)
-            for (int e = G.outerIndexPtr()[j]; e < G.outerIndexPtr()[j + 1]; ++e)
-            {
-                const int slot = next[G.innerIndexPtr()[e]]++;
-                rowEntry[slot] = e;
-                rowColumn[slot] = j;
-            }
+        const SparseRowIndex gRows(G);
+        const std::vector<int> &rowStart = gRows.start, &rowEntry = gRows.entry, &rowColumn = gRows.column;
         for (std::vector<int> *v : {&gRow_, &gE1_, &gE2_, &gStage_, &gRowLocal_, &gColumnLocal_})
             v->clear();
         for (int g = 0; g < m; ++g)

@@ -436,6 +436,9 @@ TEST_CASE("InteriorPointQp's stage recursion solves as its sparse LDL' does", "[
 TEST_CASE("InteriorPointQp rejects a stage map it cannot use", "[smoothing][qp]")
 {
     InteriorPointQp solver;
+    InteriorPointQp::Settings settings;
+    settings.kktSolver = InteriorPointQp::KktSolver::Automatic;  // the stage recursion with a map
+    solver.setSettings(settings);
     InteriorPointQp::Problem problem;
     problem.P = identity(3);
     problem.q = vector({1.0, 2.0, 3.0});
@@ -450,7 +453,6 @@ TEST_CASE("InteriorPointQp rejects a stage map it cannot use", "[smoothing][qp]"
     problem.stages = {0, 1, 1};
     CHECK(solver.solve(problem).status == Status::Solved);
     problem.stages.clear();
-    InteriorPointQp::Settings settings;
     settings.kktSolver = InteriorPointQp::KktSolver::StageRecursion;
     solver.setSettings(settings);
     CHECK_THROWS_WITH(solver.solve(problem), Catch::Contains("needs Problem.stages"));
