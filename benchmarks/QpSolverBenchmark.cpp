@@ -7,8 +7,8 @@
 // solved side by side by the two KKT solvers (Settings::kktSolver SparseLdlt and StageRecursion), their
 // timed solves alternating.
 // A second table solves K = 50 with its rows and columns scaled by random powers of ten, with and
-// without the solver's Ruiz equilibration. Not a test: it times. Usage: qp-solver-benchmark [repeats (default
-// 20) [refinement steps (default: the solver's)]]
+// without the solver's Ruiz equilibration, by both KKT solvers. Not a test: it times. Usage:
+// qp-solver-benchmark [repeats (default 20) [refinement steps (default: the solver's)]]
 #include "ompl_formation/smoothing/InteriorPointQp.h"
 #include "support/CommandLine.h"
 

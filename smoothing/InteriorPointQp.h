@@ -59,10 +59,9 @@ namespace ompl_formation
 
         The symbolic analysis (ordering, elimination tree, index maps) is cached in the object and
         reused by every solve() whose P, A, G (and stage map) have the same dimensions and sparsity
-        patterns. Such a
-        solve() allocates its copies of the problem and the Solution, and per iteration only the
-        outer-index array Eigen's factorize() makes (measured: 25 allocations for 16 iterations at
-        K = 100 of qp-solver-benchmark); Eigen's factorization work arrays go to the heap instead of
+        patterns. Such a solve() allocates its copies of the problem and the Solution, and per iteration
+        only the outer-index array Eigen's factorize() makes (measured: 25 allocations for 16 iterations
+        at K = 100 of qp-solver-benchmark); Eigen's factorization work arrays go to the heap instead of
         the stack above 16384 KKT rows. */
     class InteriorPointQp
     {
@@ -144,7 +143,8 @@ namespace ompl_formation
             double infeasibilityTolerance{1e-8};
             /** \brief The linear solver of the KKT systems; default SparseLdlt: on ScpSubproblem's
                 programs and qp-solver-benchmark's problem, sparse within their stages, the stage
-                recursion measured 3-6 times slower (docs/results.md, "InteriorPointQp"). */
+                recursion measured 3-6 times slower (docs/results.md, "The stage recursion against the sparse
+                LDL'"). */
             KktSolver kktSolver{KktSolver::SparseLdlt};
         };
 
