@@ -13,9 +13,11 @@ formation_add_module(smoothing
   src/SlpSmoother.cpp
   src/ScpSmoother.cpp
   src/ScpSubproblem.cpp
+  src/StageKktSolver.cpp
   src/Smoother.cpp
   src/SmootherRegistry.cpp
   src/SmoothingProgram.cpp
+  src/SparseRowIndex.cpp
   src/IpoptSmoothingNlp.cpp
   src/StepInputs.cpp
   src/SmoothingCost.cpp
