@@ -17,10 +17,11 @@ export async function launch() {
   return chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', headless: true, args: FLAGS });
 }
 
-/** Opens \a file in a new page of \a browser and waits for the viewer's first frames. Returns the page
-    and what it wrote to the console: messages of type error and uncaught exceptions. */
-export async function openViewer(browser, file, viewport = { width: 1280, height: 800 }) {
-  const page = await browser.newPage({ viewport, acceptDownloads: true });
+/** Opens \a file in a new page of \a browser (CSS pixels \a viewport, \a deviceScaleFactor device pixels
+    each) and waits for the viewer's first frames. Returns the page and what it wrote to the console:
+    messages of type error and uncaught exceptions. */
+export async function openViewer(browser, file, viewport = { width: 1280, height: 800 }, deviceScaleFactor = 1) {
+  const page = await browser.newPage({ viewport, deviceScaleFactor, acceptDownloads: true });
   const problems = [];
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`console.error: ${m.text()}`); });
   page.on('pageerror', (e) => problems.push(`uncaught: ${e.message}`));

@@ -213,13 +213,21 @@
     return new THREE.LineSegments(g, material);
   }
 
+  /** Segments of a cone's rim: SwiftShader's cost of the 128 cones of 64 spacecraft is per triangle
+      (docs/viewer.md, "Frame rate"), and 16 still read as a cone. */
+  const CONE_SEGMENTS = 16;
+
   /** An open cone of half-angle theta (rad, <= pi/2) and slant length len, apex at the origin, opening
-      along +Y. */
+      along +Y: one triangle per rim segment (no normals: the cones are not lit). */
   function coneGeometry(theta, len) {
-    const h = Math.max(len * Math.cos(theta), 1e-3 * len);
-    const g = new THREE.ConeBufferGeometry(len * Math.sin(theta), h, 32, 1, true);
-    g.rotateX(Math.PI);
-    g.translate(0, h / 2, 0);
+    const h = Math.max(len * Math.cos(theta), 1e-3 * len), r = len * Math.sin(theta);
+    const v = new Float32Array(9 * CONE_SEGMENTS);
+    for (let j = 0; j < CONE_SEGMENTS; ++j) {
+      const a = (2 * Math.PI * j) / CONE_SEGMENTS, b = (2 * Math.PI * (j + 1)) / CONE_SEGMENTS;
+      v.set([0, 0, 0, r * Math.cos(a), h, r * Math.sin(a), r * Math.cos(b), h, r * Math.sin(b)], 9 * j);
+    }
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(v, 3));
     return g;
   }
 
@@ -233,9 +241,7 @@
         c.push(...p, ...q);
       }
     }
-    const g = new THREE.BufferGeometry();
-    g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(c), 3));
-    return g;
+    return c;
   }
 
   function ellipsePoints(e, scale, n) {
@@ -248,15 +254,16 @@
   }
 
   /** Many small meshes drawn as one (SwiftShader's cost is per draw call, and 64 spacecraft with their
-      cones and spheres would be hundreds of calls): every instance has its own template (any
-      BufferGeometry), pose, scale and colour, transformed here on the CPU. */
+      cones would be hundreds of calls): every instance has its own template (any BufferGeometry), pose,
+      scale and colour, transformed here on the CPU. Normals only for a lit \a material (\a normals). */
   class Batch {
-    constructor(templates, material) {
+    constructor(templates, material, normals = true) {
       const flat = new Map();
+      this.normals = normals;
       this.templates = templates.map((g) => {
         if (!flat.has(g)) {
           const f = g.index ? g.toNonIndexed() : g;
-          flat.set(g, { position: f.attributes.position.array, normal: f.attributes.normal.array });
+          flat.set(g, { position: f.attributes.position.array, normal: normals ? f.attributes.normal.array : null });
         }
         return flat.get(g);
       });
@@ -264,7 +271,7 @@
       this.templates.forEach((t) => this.offsets.push(this.offsets[this.offsets.length - 1] + t.position.length / 3));
       const count = this.offsets[this.offsets.length - 1];
       this.geometry = new THREE.BufferGeometry();
-      for (const name of ['position', 'normal', 'color'])
+      for (const name of normals ? ['position', 'normal', 'color'] : ['position', 'color'])
         this.geometry.setAttribute(name, new THREE.BufferAttribute(new Float32Array(3 * count), 3));
       this.mesh = new THREE.Mesh(this.geometry, material);
       this.mesh.frustumCulled = false;
@@ -278,12 +285,13 @@
     /** Puts instance i at position p (array), attitude q (THREE.Quaternion), uniform scale. */
     place(i, p, q, scale) {
       const e = this.matrix.makeRotationFromQuaternion(q).elements, t = this.templates[i];
-      const pos = this.geometry.attributes.position.array, nor = this.geometry.attributes.normal.array;
+      const pos = this.geometry.attributes.position.array, nor = this.normals ? this.geometry.attributes.normal.array : null;
       for (let v = 0, o = 3 * this.offsets[i]; v < t.position.length; v += 3, o += 3) {
         const x = t.position[v], y = t.position[v + 1], z = t.position[v + 2];
         pos[o] = p[0] + scale * (e[0] * x + e[4] * y + e[8] * z);
         pos[o + 1] = p[1] + scale * (e[1] * x + e[5] * y + e[9] * z);
         pos[o + 2] = p[2] + scale * (e[2] * x + e[6] * y + e[10] * z);
+        if (!nor) continue;
         const a = t.normal[v], b = t.normal[v + 1], c = t.normal[v + 2];
         nor[o] = e[0] * a + e[4] * b + e[8] * c;
         nor[o + 1] = e[1] * a + e[5] * b + e[9] * c;
@@ -304,7 +312,7 @@
 
     commit() {
       this.geometry.attributes.position.needsUpdate = true;
-      this.geometry.attributes.normal.needsUpdate = true;
+      if (this.normals) this.geometry.attributes.normal.needsUpdate = true;
     }
 
     /** The instance a raycast face belongs to. */
@@ -317,6 +325,93 @@
       }
       return lo;
     }
+  }
+
+  /** The collision spheres of radius r about the spacecraft, drawn as what a sphere looks like from any
+      side: a faint disc with a brighter rim, facing the camera (one point sprite each, sized in the
+      vertex shader to the sphere's projected radius). 64 spheres of a hundred triangles each cost
+      SwiftShader a third of a frame; 64 points cost it next to nothing (docs/viewer.md, "Frame rate"). */
+  class Spheres {
+    constructor(count, radius, color) {
+      this.count = count;
+      this.geometry = new THREE.BufferGeometry();
+      this.geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * count), 3));
+      this.material = new THREE.ShaderMaterial({
+        uniforms: { radius: { value: radius }, height: { value: 1 }, maxSize: { value: 1 }, color: { value: new THREE.Color(color) } },
+        // Projected radius in pixels: r P11 (H / 2) / depth (P11 = 1 / tan(fov / 2)); 2 pixels more for the rim.
+        vertexShader: `uniform float radius; uniform float height; varying float size;
+          void main() {
+            vec4 mv = modelViewMatrix * vec4(position, 1.0);
+            gl_Position = projectionMatrix * mv;
+            size = radius * projectionMatrix[1][1] * height / max(-mv.z, 1e-6) + 2.0;
+            gl_PointSize = size;
+          }`,
+        // A sprite larger than the renderer's points can be is not drawn (its rim would be cut off).
+        fragmentShader: `uniform vec3 color; uniform float maxSize; varying float size;
+          void main() {
+            float d = length(gl_PointCoord - 0.5) * size, r = 0.5 * size - 1.0;
+            if (d > r + 1.0 || size > maxSize) discard;
+            gl_FragColor = vec4(color, d > r - 1.5 ? 0.45 : 0.08);
+          }`,
+        transparent: true, depthWrite: false,
+      });
+      this.mesh = new THREE.Points(this.geometry, this.material);
+      this.mesh.frustumCulled = false;
+    }
+
+    /** Sizes the sprites for a drawing buffer \a height pixels high whose points are at most \a maxSize. */
+    setViewport(height, maxSize) {
+      this.material.uniforms.height.value = height;
+      this.material.uniforms.maxSize.value = maxSize;
+    }
+
+    /** Centres sphere i at p (array). */
+    place(i, p) {
+      this.geometry.attributes.position.array.set(p, 3 * i);
+    }
+
+    commit() {
+      this.geometry.attributes.position.needsUpdate = true;
+    }
+  }
+
+  /** The number of entries of the sorted array a that are <= x. */
+  function upperBound(a, x) {
+    let lo = 0, hi = a.length;
+    while (lo < hi) {
+      const mid = (lo + hi) >> 1;
+      if (a[mid] <= x) lo = mid + 1; else hi = mid;
+    }
+    return lo;
+  }
+
+  /** Indices of the points (3 numbers each in pts) of the polyline that, joined, stay within tol of
+      every point left out (Douglas-Peucker): the first, the last, and recursively the farthest from the
+      chord while it is farther than tol. */
+  function simplify(pts, tol) {
+    const count = pts.length / 3, keep = new Uint8Array(count);
+    if (count === 0) return [];
+    keep[0] = keep[count - 1] = 1;
+    const stack = count > 2 ? [[0, count - 1]] : [];
+    while (stack.length) {
+      const [a, b] = stack.pop();
+      const ax = pts[3 * a], ay = pts[3 * a + 1], az = pts[3 * a + 2];
+      const dx = pts[3 * b] - ax, dy = pts[3 * b + 1] - ay, dz = pts[3 * b + 2] - az, dd = dx * dx + dy * dy + dz * dz;
+      let far = -1, farD = tol * tol;
+      for (let j = a + 1; j < b; ++j) {
+        const px = pts[3 * j] - ax, py = pts[3 * j + 1] - ay, pz = pts[3 * j + 2] - az;
+        const f = dd > 0 ? Math.min(Math.max((px * dx + py * dy + pz * dz) / dd, 0), 1) : 0;
+        const ex = px - f * dx, ey = py - f * dy, ez = pz - f * dz, d = ex * ex + ey * ey + ez * ez;
+        if (d > farD) { farD = d; far = j; }
+      }
+      if (far >= 0) {
+        keep[far] = 1;
+        stack.push([a, far], [far, b]);
+      }
+    }
+    const kept = [];
+    keep.forEach((k, j) => { if (k) kept.push(j); });
+    return kept;
   }
 
   /** A colour \a amount of the way to white. */
@@ -375,7 +470,10 @@
       // rate; on a GPU it is free.
       this.software = /swiftshader|llvmpipe|software/i.test(rendererName());
       this.renderer = new THREE.WebGLRenderer({ antialias: !this.software, preserveDrawingBuffer: false });
-      this.renderer.setPixelRatio(window.devicePixelRatio || 1);
+      // A software renderer draws every device pixel on the CPU: at devicePixelRatio 2 four times as many.
+      this.renderer.setPixelRatio(this.software ? 1 : window.devicePixelRatio || 1);
+      const gl = this.renderer.getContext();
+      this.maxPointSize = gl.getParameter(gl.ALIASED_POINT_SIZE_RANGE)[1];
       this.renderer.setClearColor(BACKGROUND);
       box.appendChild(this.renderer.domElement);
       const aspect = () => box.clientWidth / Math.max(box.clientHeight, 1);
@@ -391,6 +489,7 @@
       this.resize = () => {
         this.dirty = true;
         this.renderer.setSize(box.clientWidth, box.clientHeight);
+        if (this.spheres) this.spheres.setViewport(this.renderer.getDrawingBufferSize(new THREE.Vector2()).y, this.maxPointSize);
         if (this.top) this.fitTop();
         else {
           this.camera.aspect = aspect();
@@ -420,10 +519,7 @@
         this.controls.target.copy(c);
       } else {
         // Frame the motion (not the whole workspace): its bounding sphere, seen from the front-right.
-        const box = new THREE.Box3();
-        const v = new THREE.Vector3();
-        this.m.positions.forEach((p) => { for (let k = 0; k < p.length; k += 3) box.expandByPoint(v.fromArray(p, k)); });
-        const sphere = box.getBoundingSphere(new THREE.Sphere());
+        const sphere = this.motionSphere();
         const r = Math.max(sphere.radius + 0.8 * this.unit, 0.05 * this.extent);
         const d = (0.95 * r) / Math.sin((this.camera.fov * Math.PI) / 360);
         const dir = new THREE.Vector3(0.55, -0.75, 0.37).normalize();
@@ -433,6 +529,13 @@
       this.controls.update();
     }
 
+    /** The bounding sphere of every spacecraft's positions at the time points. */
+    motionSphere() {
+      const box = new THREE.Box3(), v = new THREE.Vector3();
+      this.m.positions.forEach((p) => { for (let k = 0; k < p.length; k += 3) box.expandByPoint(v.fromArray(p, k)); });
+      return box.getBoundingSphere(new THREE.Sphere());
+    }
+
     initScene() {
       const m = this.m, n = m.names.length, u = this.unit;
       this.scene = new THREE.Scene();
@@ -440,8 +543,6 @@
       const sun = new THREE.DirectionalLight(0xffffff, 0.7);
       sun.position.set(1, -2, 3);
       this.scene.add(sun);
-      this.scene.add(new THREE.LineSegments(boxEdges(m.workspace.lower, m.workspace.upper),
-        new THREE.LineBasicMaterial({ color: 0x4d5a75 })));
       this.colors = m.names.map((_, i) => spacecraftColor(i, n));
 
       // Bodies (a box longer along body X), collision spheres of radius R/2 (two touch at the collision
@@ -453,10 +554,8 @@
         ? new THREE.MeshBasicMaterial({ vertexColors: THREE.VertexColors })
         : new THREE.MeshLambertMaterial({ vertexColors: THREE.VertexColors }));
       this.scene.add(this.bodies.mesh);
-      const sphereGeometry = new THREE.SphereBufferGeometry(m.radius / 2, 12, 7);
-      this.spheres = new Batch(m.radius > 0 && !this.top ? m.names.map(() => sphereGeometry) : [],
-        new THREE.MeshBasicMaterial({ vertexColors: THREE.VertexColors, transparent: true, opacity: 0.08, depthWrite: false }));
-      for (let i = 0; i < this.spheres.count; ++i) this.spheres.color(i, 0x9fb4d8);
+      this.spheres = new Spheres(m.radius > 0 && !this.top ? n : 0, m.radius / 2, 0x9fb4d8);
+      this.spheres.setViewport(this.renderer.getDrawingBufferSize(new THREE.Vector2()).y, this.maxPointSize);
       this.scene.add(this.spheres.mesh);
       const pickGeometry = new THREE.SphereBufferGeometry(this.top ? 0.03 * this.extent : 0.45 * u, 8, 6);
       for (let i = 0; i < n; ++i) {
@@ -465,64 +564,54 @@
         this.scene.add(anchor);
         this.anchors.push(anchor);
       }
-      // Body axes X, Y, Z (red, green, blue) of every spacecraft in one draw call.
-      this.axes = lineSegments(3 * n, new THREE.LineBasicMaterial({ vertexColors: THREE.VertexColors }));
-      const ac = this.axes.geometry.attributes.color.array;
-      for (let i = 0; i < n; ++i)
-        [[1, 0.25, 0.25], [0.3, 0.9, 0.3], [0.35, 0.55, 1]].forEach((c, a) => {
-          ac.set(c, 18 * i + 6 * a);
-          ac.set(c, 18 * i + 6 * a + 3);
-        });
-      if (!this.top) this.scene.add(this.axes);
-
-      // Trails: the whole motion faint, the part flown so far bright; segments ordered by time, then
-      // spacecraft, so that the flown part of all of them is one range of one draw call.
-      // Samples evenly spaced in step index: four per step on the curved zoh motion, at most about 8000
-      // points in all (lines are what a software renderer draws slowest).
+      // Trails: the motion ahead faint, the part flown bright. Lines cost SwiftShader per segment, so the
+      // curve, sampled four times a step under zoh (at most 2000 samples a spacecraft), is drawn as the
+      // chords that stay within `tolerance` of it (a fraction of a pixel in the reset view). The chords of
+      // all spacecraft are ordered by the sample they end at, so that those passed are the first ones
+      // (recoloured bright as they are passed); one head chord per spacecraft, drawn after them, runs
+      // from its last point passed to where it is now.
       const steps = m.times.length - 1;
-      const samples = Math.max(2, Math.min((m.velocities ? 4 : 1) * steps + 1, Math.floor(8000 / n) + 1));
+      const samples = Math.max(2, Math.min((m.velocities ? 4 : 1) * steps + 1, 2001));
+      const tolerance = 1e-3 * this.motionSphere().radius;
       this.trailSamplesPerStep = (samples - 1) / Math.max(steps, 1);
-      const pts = m.names.map((_, i) => {
-        const out = new Float64Array(3 * samples), tmp = [0, 0, 0];
+      const chords = [];
+      this.trailPoints = m.names.map((_, i) => {
+        const pts = new Float64Array(3 * samples), tmp = [0, 0, 0];
         for (let j = 0; j < samples; ++j) {
           const u = (j * steps) / (samples - 1), k = Math.min(Math.floor(u), Math.max(steps - 1, 0));
-          out.set(positionAt(m, i, k, steps > 0 ? u - k : 0, tmp), 3 * j);
+          pts.set(positionAt(m, i, k, steps > 0 ? u - k : 0, tmp), 3 * j);
         }
-        return out;
+        const kept = simplify(pts, tolerance);
+        for (let a = 0; a + 1 < kept.length; ++a) chords.push([kept[a + 1], i, a]);
+        return { samples: kept, positions: Float64Array.from(kept.flatMap((j) => [pts[3 * j], pts[3 * j + 1], pts[3 * j + 2]])) };
       });
-      const segments = Math.max(samples - 1, 1) * n;
-      const tp = new Float32Array(6 * segments), tc = new Float32Array(6 * segments);
-      for (let j = 0; j + 1 < samples; ++j)
-        for (let i = 0; i < n; ++i) {
-          const o = 6 * (j * n + i), c = this.colors[i];
-          tp.set(pts[i].subarray(3 * j, 3 * j + 6), o);
-          tc.set([c.r, c.g, c.b, c.r, c.g, c.b], o);
-        }
-      // The faint copy is opaque, its colours mixed with the background: blending costs a software renderer.
-      const background = new THREE.Color(BACKGROUND), faintColors = tc.map((v, k) => 0.3 * v + 0.7 * background.toArray()[k % 3]);
-      const position = new THREE.BufferAttribute(tp, 3);
-      this.trails = new THREE.Group();
-      for (const faint of [true, false]) {
-        const g = new THREE.BufferGeometry();
-        g.setAttribute('position', position);
-        g.setAttribute('color', new THREE.BufferAttribute(faint ? faintColors : tc, 3));
-        const line = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ vertexColors: THREE.VertexColors }));
-        this.trails.add(line);
-        if (!faint) this.flown = line;
-      }
-      this.scene.add(this.trails);
+      chords.sort((x, y) => x[0] - y[0] || x[1] - y[1]);
+      this.trailEnds = Float64Array.from(chords, (c) => c[0]);
+      // Chord [end sample, spacecraft, index of its first point among the spacecraft's kept points].
+      const chordPositions = new Float32Array(6 * chords.length);
+      this.chordColors = new Float32Array(chordPositions.length);
+      chords.forEach(([, i, a], j) => {
+        const c = this.colors[i];
+        chordPositions.set(this.trailPoints[i].positions.subarray(3 * a, 3 * a + 6), 6 * j);
+        this.chordColors.set([c.r, c.g, c.b, c.r, c.g, c.b], 6 * j);
+      });
+      // The faint part is opaque, its colours mixed with the background: blending costs a software renderer.
+      const background = new THREE.Color(BACKGROUND).toArray();
+      this.faintChordColors = this.chordColors.map((v, k) => 0.3 * v + 0.7 * background[k % 3]);
 
-      // The planned path, dashed, all spacecraft in one draw call.
+      // The planned path, dashed, all spacecraft in one draw call (its collinear waypoints merged).
       if (m.plan) {
         const pos = [], col = [];
         m.plan.forEach((wps, i) => {
-          for (let k = 0; k + 1 < wps.length; ++k) {
-            pos.push(...wps[k], ...wps[k + 1]);
-            col.push(this.colors[i].r, this.colors[i].g, this.colors[i].b, this.colors[i].r, this.colors[i].g, this.colors[i].b);
+          const flat = Float64Array.from(wps.flatMap((w) => [w[0], w[1], this.top ? 0 : w[2]]));
+          const kept = simplify(flat, tolerance), c = this.colors[i];
+          for (let a = 0; a + 1 < kept.length; ++a) {
+            pos.push(...flat.subarray(3 * kept[a], 3 * kept[a] + 3), ...flat.subarray(3 * kept[a + 1], 3 * kept[a + 1] + 3));
+            col.push(c.r, c.g, c.b, c.r, c.g, c.b);
           }
         });
         const g = new THREE.BufferGeometry();
-        g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(pos.map((v, k) => (k % 3 === 2 && this.top ? 0 : v))), 3));
+        g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(pos), 3));
         g.setAttribute('color', new THREE.BufferAttribute(new Float32Array(col), 3));
         this.plan = new THREE.LineSegments(g, new THREE.LineDashedMaterial({
           vertexColors: THREE.VertexColors, dashSize: 0.012 * this.extent, gapSize: 0.008 * this.extent,
@@ -534,9 +623,6 @@
       // Pointing constraints: a cone about the sun (absolute) or the line of sight to the partner
       // (relative) on the owner, and the instrument's body vector, coloured by the margin.
       const pointingConstraints = m.constraints.filter((c) => c.pointing !== undefined);
-      this.vectors = lineSegments(Math.max(pointingConstraints.length, 1), new THREE.LineBasicMaterial({ vertexColors: THREE.VertexColors }));
-      this.vectors.geometry.setDrawRange(0, 2 * pointingConstraints.length);
-      this.scene.add(this.vectors);
       this.coneInfo = pointingConstraints.map((c) => {
         const def = m.pointing[c.pointing];
         const theta = (def.angle_deg * Math.PI) / 180;
@@ -545,9 +631,10 @@
         return { constraint: m.constraints.indexOf(c), def, flip, theta: Math.max(flip ? Math.PI - theta : theta, 0.01) };
       });
       this.cones = new Batch(this.coneInfo.map((c) => coneGeometry(c.theta, 0.9 * u)),
-        new THREE.MeshBasicMaterial({ vertexColors: THREE.VertexColors, transparent: true, opacity: 0.32, side: THREE.DoubleSide, depthWrite: false }));
+        new THREE.MeshBasicMaterial({ vertexColors: THREE.VertexColors, transparent: true, opacity: 0.32, side: THREE.DoubleSide, depthWrite: false }), false);
       this.cones.mesh.userData = { batch: 'cones' };
       this.scene.add(this.cones.mesh);
+      this.initLines(chordPositions, pointingConstraints.length);
 
       // Lines between pairs closer than 1.5 R.
       this.pairs = lineSegments((n * (n - 1)) / 2, new THREE.LineBasicMaterial({ vertexColors: THREE.VertexColors }));
@@ -570,6 +657,47 @@
       this.raycaster = new THREE.Raycaster();
     }
 
+    /** The plain lines in one draw call (SwiftShader spends about a millisecond on any draw call,
+        docs/viewer.md "Frame rate"): the trail chords, the trail heads, the workspace box, the body axes
+        (X red, Y green, Z blue; none in the top view) and the instrument vectors, in this order, so that
+        hiding the trails or the vectors (with the cones) shortens the draw range. */
+    initLines(chordPositions, vectors) {
+      const n = this.m.names.length, at = {};
+      let count = 0;
+      for (const [part, size] of [['chords', chordPositions.length / 6], ['heads', n], ['box', 12], ['axes', this.top ? 0 : 3 * n], ['vectors', vectors]]) {
+        at[part] = count;
+        count += size;
+      }
+      at.end = count;
+      this.lineAt = at;
+      this.lineParts = { trails: true, vectors: true };
+      this.lines = lineSegments(count, new THREE.LineBasicMaterial({ vertexColors: THREE.VertexColors }));
+      this.lines.frustumCulled = false;
+      const pos = this.lines.geometry.attributes.position, col = this.lines.geometry.attributes.color;
+      pos.setUsage(THREE.DynamicDrawUsage);
+      col.setUsage(THREE.DynamicDrawUsage);
+      pos.array.set(chordPositions, 0);
+      col.array.set(this.faintChordColors, 0);
+      this.passed = 0;
+      this.colors.forEach((c, i) => col.array.set([c.r, c.g, c.b, c.r, c.g, c.b], 6 * (at.heads + i)));
+      pos.array.set(boxEdges(this.m.workspace.lower, this.m.workspace.upper), 6 * at.box);
+      const edge = new THREE.Color(0x4d5a75);
+      for (let e = 0; e < 24; ++e) col.array.set([edge.r, edge.g, edge.b], 6 * at.box + 3 * e);
+      for (let i = 0; i < (this.top ? 0 : n); ++i)
+        [[1, 0.25, 0.25], [0.3, 0.9, 0.3], [0.35, 0.55, 1]].forEach((c, a) => {
+          col.array.set(c, 6 * (at.axes + 3 * i + a));
+          col.array.set(c, 6 * (at.axes + 3 * i + a) + 3);
+        });
+      this.scene.add(this.lines);
+      this.updateLineRange();
+    }
+
+    /** The draw range of the lines: without the trails (chords and heads) or the vectors if hidden. */
+    updateLineRange() {
+      const at = this.lineAt, first = this.lineParts.trails ? 0 : at.box, last = this.lineParts.vectors ? at.end : at.vectors;
+      this.lines.geometry.setDrawRange(2 * first, 2 * (last - first));
+    }
+
     /** Places everything at time t. */
     setTime(t) {
       const m = this.m, n = m.names.length, u = this.unit;
@@ -579,7 +707,7 @@
       this.k = k;
       this.s = s;
       const p = [0, 0, 0], q = new THREE.Quaternion(), v = new THREE.Vector3();
-      const axes = this.axes.geometry.attributes.position.array;
+      const axes = this.lines.geometry.attributes.position.array, axesAt = 6 * this.lineAt.axes;
       this.positions = [];
       this.quaternions = [];
       const lit = new Set(this.selectedSpacecraft());
@@ -592,17 +720,16 @@
         anchor.position.set(p[0], p[1], p[2]);
         anchor.quaternion.copy(q);
         this.bodies.place(i, p, q, lit.has(i) ? 1.3 : 1);
-        if (i < this.spheres.count) this.spheres.place(i, p, q, 1);
-        for (let a = 0; a < 3; ++a) {
+        if (i < this.spheres.count) this.spheres.place(i, p);
+        for (let a = 0; a < 3 && !this.top; ++a) {
           v.set(a === 0 ? 1 : 0, a === 1 ? 1 : 0, a === 2 ? 1 : 0).applyQuaternion(q).multiplyScalar(0.8 * u);
-          axes.set([p[0], p[1], p[2], p[0] + v.x, p[1] + v.y, p[2] + v.z], 18 * i + 6 * a);
+          axes.set([p[0], p[1], p[2], p[0] + v.x, p[1] + v.y, p[2] + v.z], axesAt + 18 * i + 6 * a);
         }
       }
-      this.axes.geometry.attributes.position.needsUpdate = true;
+      this.lines.geometry.attributes.position.needsUpdate = true;
       this.bodies.commit();
       this.spheres.commit();
-      const upTo = Math.floor((k + s) * this.trailSamplesPerStep + 1e-9);
-      this.flown.geometry.setDrawRange(0, 2 * n * upTo);
+      this.updateTrails(k, s);
 
       this.margins = m.constraints.map((c) => [seriesAt(c.real, k, s), seriesAt(c.safe, k, s)]);
       this.updateCones();
@@ -616,6 +743,24 @@
       // While playing, the panel follows at 10 Hz: a software compositor repaints every changed element.
       if (!this.playing || !(performance.now() - this.panelAt < 100)) this.updatePanel();
       this.dirty = true;
+    }
+
+    /** The trails at interval k, fraction s: the chords passed bright, the rest faint, and the heads. */
+    updateTrails(k, s) {
+      const u = (k + s) * this.trailSamplesPerStep + 1e-9, at = this.lineAt;
+      const pos = this.lines.geometry.attributes.position.array, col = this.lines.geometry.attributes.color;
+      const passed = upperBound(this.trailEnds, u);
+      if (passed !== this.passed) {
+        const lo = Math.min(passed, this.passed), hi = Math.max(passed, this.passed);
+        col.array.set((passed > this.passed ? this.chordColors : this.faintChordColors).subarray(6 * lo, 6 * hi), 6 * (at.chords + lo));
+        col.needsUpdate = true;
+        this.passed = passed;
+      }
+      this.trailPoints.forEach((t, i) => {
+        const j = Math.max(upperBound(t.samples, u) - 1, 0);
+        pos.set(t.positions.subarray(3 * j, 3 * j + 3), 6 * (at.heads + i));
+        pos.set(this.positions[i], 6 * (at.heads + i) + 3);
+      });
     }
 
     /** The slider, clock, selection text and time marker, at the current time. */
@@ -632,7 +777,7 @@
 
     updateCones() {
       const m = this.m, u = this.unit;
-      const vec = this.vectors.geometry.attributes.position.array, col = this.vectors.geometry.attributes.color.array;
+      const vec = this.lines.geometry.attributes.position.array, col = this.lines.geometry.attributes.color.array, at = 6 * this.lineAt.vectors;
       const axis = new THREE.Vector3(), y = new THREE.Vector3(), yUp = new THREE.Vector3(0, 1, 0), turn = new THREE.Quaternion();
       this.coneInfo.forEach(({ constraint, def, flip }, j) => {
         const i = def.spacecraft, p = this.positions[i];
@@ -645,12 +790,12 @@
         this.cones.place(j, p, turn.setFromUnitVectors(yUp, axis), 1);
         this.cones.color(j, selected ? lighter(COLORS[state], 0.55) : COLORS[state]);
         y.fromArray(def.body_vector).applyQuaternion(this.quaternions[i]).multiplyScalar(1.25 * u);
-        vec.set([p[0], p[1], p[2], p[0] + y.x, p[1] + y.y, p[2] + y.z], 6 * j);
+        vec.set([p[0], p[1], p[2], p[0] + y.x, p[1] + y.y, p[2] + y.z], at + 6 * j);
         const color = new THREE.Color(selected ? 0xffffff : COLORS[state]);
-        col.set([color.r, color.g, color.b, color.r, color.g, color.b], 6 * j);
+        col.set([color.r, color.g, color.b, color.r, color.g, color.b], at + 6 * j);
       });
-      this.vectors.geometry.attributes.position.needsUpdate = true;
-      this.vectors.geometry.attributes.color.needsUpdate = true;
+      this.lines.geometry.attributes.position.needsUpdate = true;
+      this.lines.geometry.attributes.color.needsUpdate = true;
       this.cones.commit();
     }
 
@@ -764,7 +909,7 @@
         `${sw(COLORS.safe)}margin safe ${sw(COLORS.amber)}within the safety margin ${sw(COLORS.violated)}violated`,
         this.top ? 'ellipses filled by their margin; dashed: scaled by 1 + s (safety margin)'
           : 'cone: where an instrument must (stay inside) or must not (stay outside) point, about the sun or the line of sight to the partner; the line from the spacecraft is the instrument',
-        this.top ? '' : 'body axes: X red, Y green, Z blue; faint spheres: radius R/2 (two touch at the collision distance R); yellow line: a pair closer than 1.5 R',
+        this.top ? '' : 'body axes: X red, Y green, Z blue; faint discs: the spheres of radius R/2 (two touch at the collision distance R); yellow line: a pair closer than 1.5 R',
         'solid line: the trajectory (bright where flown); dashed: the planned path',
         this.m.constraints.some((c) => c.kind === 'collision') ? 'margins: pointing in cosine units, collision in length units (plotted to 2 R)' : '',
       ].filter((x) => x).map((x) => `<div>${x}</div>`).join('');
@@ -925,14 +1070,11 @@
       const select = $('speed');
       speeds.forEach((v) => select.add(new Option(`\u00d7${v}`, String(v), false, v === this.speed)));
       select.addEventListener('change', () => { this.speed = Number(select.value); });
-      const show = (id, objects) => $(id).addEventListener('change', (e) => {
-        objects().forEach((o) => { o.visible = e.target.checked; });
-        this.dirty = true;
-      });
-      show('show-cones', () => [this.cones.mesh, this.vectors]);
-      show('show-spheres', () => [this.spheres.mesh, this.pairs]);
-      show('show-trails', () => [this.trails]);
-      show('show-plan', () => (this.plan ? [this.plan] : []));
+      const show = (id, layers) => $(id).addEventListener('change', (e) => layers.forEach((l) => this.setLayer(l, e.target.checked)));
+      show('show-cones', ['cones', 'vectors']);
+      show('show-spheres', ['spheres', 'pairs']);
+      show('show-trails', ['trails']);
+      show('show-plan', ['plan']);
       window.addEventListener('keydown', (e) => {
         if (e.target.tagName === 'INPUT' && e.target.type !== 'range' && e.target.type !== 'checkbox') return;
         if (e.key === ' ') { e.preventDefault(); this.playing ? this.pause() : this.play(); }
@@ -995,6 +1137,24 @@
       this.lastTick = now;
     }
 
+    /** The scene's objects by kind (what setLayer toggles): an object, null (none in this result) or
+        the name of a part of the lines (trails, vectors), which are drawn in one call with the box and
+        the axes ('lines'). */
+    layers() {
+      return { bodies: this.bodies.mesh, spheres: this.spheres.mesh, pairs: this.pairs, cones: this.cones.mesh,
+        plan: this.plan || null, lines: this.lines, trails: 'trails', vectors: 'vectors' };
+    }
+
+    setLayer(name, visible) {
+      const o = this.layers()[name];
+      if (o === undefined) throw new Error(`setLayer: expected one of ${Object.keys(this.layers()).join(', ')}, got ${name}`);
+      if (typeof o === 'string') {
+        this.lineParts[o] = Boolean(visible);
+        this.updateLineRange();
+      } else if (o) o.visible = Boolean(visible);
+      this.dirty = true;
+    }
+
     savePng() {
       this.renderer.render(this.scene, this.camera);
       const a = document.createElement('a');
@@ -1050,9 +1210,11 @@
     notes: () => viewer.m.notes.slice(),
     /** The drawn workspace box, collision radius and safety fraction. */
     geometry: () => ({ workspace: viewer.m.workspace, collisionRadius: viewer.m.radius, safetyMargin: viewer.m.safety }),
-    /** Counts of what is drawn: cones, constraints, close pairs, ellipses. */
+    /** Counts of what is drawn: cones, constraints, close pairs, ellipses, spheres, the line segments of
+        the trails (without the heads) and of the plan. */
     counts: () => ({ spacecraft: viewer.anchors.length, cones: viewer.cones.count, constraints: viewer.m.constraints.length,
-      closePairs: viewer.closePairs || 0, ellipses: viewer.ellipses.length, spheres: viewer.spheres.count }),
+      closePairs: viewer.closePairs || 0, ellipses: viewer.ellipses.length, spheres: viewer.spheres.count,
+      trailChords: viewer.trailEnds.length, planChords: viewer.plan ? viewer.plan.geometry.attributes.position.count / 2 : 0 }),
     /** Margin states of the constraints at the current time ('safe' | 'amber' | 'violated'). */
     marginStates: () => viewer.margins.map((x) => marginState(...x)),
     select: (type, index) => viewer.select(type, index),
@@ -1060,6 +1222,9 @@
     play: () => viewer.play(),
     pause: () => viewer.pause(),
     setSpeed: (v) => { viewer.speed = v; },
+    /** Shows or hides one kind of object (for benchmarks/viewer_fps.mjs): one of layerNames(). */
+    setLayer: (name, visible) => viewer.setLayer(name, visible),
+    layerNames: () => Object.keys(viewer.layers()),
     /** Plays for ms milliseconds and resolves to the frames per second rendered meanwhile. */
     measureFps: (ms) => new Promise((resolve) => {
       viewer.play();
