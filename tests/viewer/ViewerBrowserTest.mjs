@@ -62,6 +62,14 @@ async function litPixels(png, region) {
   }
 }
 
+/** Distance of point p from the segment a b (3-vectors). */
+function distanceToSegment(p, a, b) {
+  const d = [0, 1, 2].map((c) => b[c] - a[c]), e = [0, 1, 2].map((c) => p[c] - a[c]);
+  const dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  const f = dd > 0 ? Math.min(Math.max((e[0] * d[0] + e[1] * d[1] + e[2] * d[2]) / dd, 0), 1) : 0;
+  return Math.hypot(e[0] - f * d[0], e[1] - f * d[1], e[2] - f * d[2]);
+}
+
 /** Screenshot of the 3D view: not blank (a few percent of its pixels drawn, many colours). */
 async function assertDrawn(page, file) {
   const box = await page.locator('#scene canvas').boundingBox();
@@ -87,7 +95,22 @@ test('a smoothed formation result: positions at and between points, cones, click
   assert.equal(counts.cones, 7);
   assert.equal(counts.constraints, traj.constraints.length);
   assert.equal(counts.spheres, 3);
+  // Smoothed, the plans differ from the trajectories (but for a spacecraft whose plan and trajectory are
+  // the same straight line): both drawn.
+  assert.ok(counts.planIsTrail < traj.spacecraft.length);
+  assert.ok(counts.planChords > 0);
   assert.deepEqual(await page.evaluate(() => window.viewer.notes()), []);
+
+  // The drawn trails (chords of the curved zoh motion, simplified) pass within their tolerance of every
+  // point of the file, and the tolerance is a small fraction of the motion.
+  for (let i = 0; i < traj.spacecraft.length; ++i) {
+    const { points, tolerance } = await page.evaluate((j) => window.viewer.trail(j), i);
+    assert.ok(tolerance > 0 && tolerance < 1e-2 * Math.max(...traj.spacecraft.flatMap((s) => s.position.flat().map(Math.abs))));
+    for (const r of traj.spacecraft[i].position) {
+      const d = Math.min(...points.slice(1).map((b, j) => distanceToSegment(r, points[j], b)));
+      assert.ok(d <= tolerance * (1 + 1e-9), `${traj.spacecraft[i].name} at ${r}: ${d} from its trail (tolerance ${tolerance})`);
+    }
+  }
 
   // At a time point the drawn centres and attitudes are the file's.
   const k = Math.floor(traj.num_steps / 3);
@@ -212,7 +235,11 @@ test('formation-view regenerates the page of a result written before the files c
   // The geometry came from the scenario file summary.json names.
   assert.deepEqual(await page.evaluate(() => window.viewer.geometry()),
     { workspace: { lower: [-15, -15, -15], upper: [15, 15, 15] }, collisionRadius: 3.5, safetyMargin: 0.02 });
-  assert.equal((await page.evaluate(() => window.viewer.counts())).spheres, 8);
+  const counts = await page.evaluate(() => window.viewer.counts());
+  assert.equal(counts.spheres, 8);
+  // A plan-only result: every plan is its trajectory, drawn once (as the trail).
+  assert.equal(counts.planIsTrail, 8);
+  assert.equal(counts.planChords, 0);
   assert.deepEqual(await page.evaluate(() => window.viewer.notes()), []);
   await assertDrawn(page, path.join(dir, 'screenshot.png'));
   assert.deepEqual(problems, []);

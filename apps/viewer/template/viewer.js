@@ -572,7 +572,7 @@
       // from its last point passed to where it is now.
       const steps = m.times.length - 1;
       const samples = Math.max(2, Math.min((m.velocities ? 4 : 1) * steps + 1, 2001));
-      const tolerance = 1e-3 * this.motionSphere().radius;
+      const tolerance = (this.trailTolerance = 1e-3 * this.motionSphere().radius);
       this.trailSamplesPerStep = (samples - 1) / Math.max(steps, 1);
       const chords = [];
       this.trailPoints = m.names.map((_, i) => {
@@ -599,12 +599,22 @@
       const background = new THREE.Color(BACKGROUND).toArray();
       this.faintChordColors = this.chordColors.map((v, k) => 0.3 * v + 0.7 * background[k % 3]);
 
-      // The planned path, dashed, all spacecraft in one draw call (its collinear waypoints merged).
+      // The planned path, dashed, all spacecraft in one draw call (its collinear waypoints merged). A
+      // spacecraft whose plan is its trajectory (every result written with --smoother none: the timed
+      // plan) has its plan drawn once, as the trail: the copy under it would cost a software renderer a
+      // fifth of the frame of 64 spacecraft.
+      this.planIsTrail = 0;
       if (m.plan) {
         const pos = [], col = [];
         m.plan.forEach((wps, i) => {
           const flat = Float64Array.from(wps.flatMap((w) => [w[0], w[1], this.top ? 0 : w[2]]));
-          const kept = simplify(flat, tolerance), c = this.colors[i];
+          const kept = simplify(flat, tolerance), c = this.colors[i], trail = this.trailPoints[i].positions;
+          const same = 3 * kept.length === trail.length && kept.every((j, a) =>
+            Math.hypot(flat[3 * j] - trail[3 * a], flat[3 * j + 1] - trail[3 * a + 1], flat[3 * j + 2] - trail[3 * a + 2]) <= tolerance);
+          if (same) {
+            ++this.planIsTrail;
+            return;
+          }
           for (let a = 0; a + 1 < kept.length; ++a) {
             pos.push(...flat.subarray(3 * kept[a], 3 * kept[a] + 3), ...flat.subarray(3 * kept[a + 1], 3 * kept[a + 1] + 3));
             col.push(c.r, c.g, c.b, c.r, c.g, c.b);
@@ -910,7 +920,9 @@
         this.top ? 'ellipses filled by their margin; dashed: scaled by 1 + s (safety margin)'
           : 'cone: where an instrument must (stay inside) or must not (stay outside) point, about the sun or the line of sight to the partner; the line from the spacecraft is the instrument',
         this.top ? '' : 'body axes: X red, Y green, Z blue; faint discs: the spheres of radius R/2 (two touch at the collision distance R); yellow line: a pair closer than 1.5 R',
-        'solid line: the trajectory (bright where flown); dashed: the planned path',
+        'solid line: the trajectory (bright where flown); dashed: the planned path' +
+          (!this.planIsTrail ? '' : this.planIsTrail === m.names.length ? ' (here the plan is the trajectory: drawn once, solid)'
+            : ` (the plan of ${this.planIsTrail} spacecraft is their trajectory: drawn once, solid)`),
         this.m.constraints.some((c) => c.kind === 'collision') ? 'margins: pointing in cosine units, collision in length units (plotted to 2 R)' : '',
       ].filter((x) => x).map((x) => `<div>${x}</div>`).join('');
       this.groups = [];
@@ -1206,15 +1218,21 @@
       const v = viewer.anchors[i].position.clone().project(viewer.camera), r = viewer.renderer.domElement.getBoundingClientRect();
       return [r.left + ((v.x + 1) / 2) * r.width, r.top + ((1 - v.y) / 2) * r.height];
     },
+    /** The drawn trail of spacecraft i: its points [[x, y, z], ...] (the chords between them stay within
+        tolerance of the motion). */
+    trail: (i) => ({ points: Array.from({ length: viewer.trailPoints[i].positions.length / 3 },
+      (_, j) => Array.from(viewer.trailPoints[i].positions.subarray(3 * j, 3 * j + 3))), tolerance: viewer.trailTolerance }),
     /** What the result files lacked (also listed in the page). */
     notes: () => viewer.m.notes.slice(),
     /** The drawn workspace box, collision radius and safety fraction. */
     geometry: () => ({ workspace: viewer.m.workspace, collisionRadius: viewer.m.radius, safetyMargin: viewer.m.safety }),
     /** Counts of what is drawn: cones, constraints, close pairs, ellipses, spheres, the line segments of
-        the trails (without the heads) and of the plan. */
+        the trails (without the heads) and of the plan, and the spacecraft whose plan is their trajectory
+        (drawn once, as the trail). */
     counts: () => ({ spacecraft: viewer.anchors.length, cones: viewer.cones.count, constraints: viewer.m.constraints.length,
       closePairs: viewer.closePairs || 0, ellipses: viewer.ellipses.length, spheres: viewer.spheres.count,
-      trailChords: viewer.trailEnds.length, planChords: viewer.plan ? viewer.plan.geometry.attributes.position.count / 2 : 0 }),
+      trailChords: viewer.trailEnds.length, planChords: viewer.plan ? viewer.plan.geometry.attributes.position.count / 2 : 0,
+      planIsTrail: viewer.planIsTrail }),
     /** Margin states of the constraints at the current time ('safe' | 'amber' | 'violated'). */
     marginStates: () => viewer.margins.map((x) => marginState(...x)),
     select: (type, index) => viewer.select(type, index),
