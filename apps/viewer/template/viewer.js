@@ -330,7 +330,7 @@
   /** The collision spheres of radius r about the spacecraft, drawn as what a sphere looks like from any
       side: a faint disc with a brighter rim, facing the camera (one point sprite each, sized in the
       vertex shader to the sphere's projected radius). 64 spheres of a hundred triangles each cost
-      SwiftShader a third of a frame; 64 points cost it next to nothing (docs/viewer.md, "Frame rate"). */
+      SwiftShader a fifth of the frame; 64 points cost it about as much as one empty draw call (docs/viewer.md, "Frame rate"). */
   class Spheres {
     constructor(count, radius, color) {
       this.count = count;
