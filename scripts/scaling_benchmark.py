@@ -166,15 +166,21 @@ def report(rows, args):
         xs = [fitted[0][0], fitted[-1][0]]
         ax.loglog(xs, [math.exp(intercept) * x ** slope for x in xs], "--",
                   label="fit N = %d-%d: t ~ N^%.2f" % (xs[0], xs[1], slope))
-    ax.set_xlabel("spacecraft N (swarm_N, N(N-1)/2 + N constraints)")
-    ax.set_ylabel("planning time (s)")
-    ax.set_title("Potential connector at swarm scale")
+    save_loglog(fig, ax, "spacecraft N (swarm_N, N(N-1)/2 + N constraints)", "planning time (s)",
+                "Potential connector at swarm scale", args.figure)
+
+
+def save_loglog(fig, ax, xlabel, ylabel, title, path):
+    """Labels, grid and legend of a log-log figure; writes it to path."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    os.makedirs(os.path.dirname(args.figure), exist_ok=True)
-    fig.savefig(args.figure, dpi=110)
-    print("wrote", args.figure, file=sys.stderr)
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    fig.savefig(path, dpi=110)
+    print("wrote", path, file=sys.stderr)
 
 
 def compare(args):

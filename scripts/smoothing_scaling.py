@@ -22,7 +22,7 @@ import subprocess
 import sys
 
 from compare_dynamics import SOURCE, run
-from scaling_benchmark import fit
+from scaling_benchmark import fit, save_loglog
 
 
 def scenario_file(n, work):
@@ -96,14 +96,7 @@ def report(rows, smoothers, args):
             ax.loglog([fitted[0][0], fitted[-1][0]], [math.exp(intercept) * n ** slope
                                                      for n in (fitted[0][0], fitted[-1][0])],
                       "--", color=line.get_color(), label="%s fit: t ~ N^%.2f" % (smoother, slope))
-    ax.set_xlabel("spacecraft N (swarm_N)")
-    ax.set_ylabel("smoothing time (s)")
-    ax.set_title("Smoothing time against N")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(args.figure, dpi=110)
-    print("wrote", args.figure, file=sys.stderr)
+    save_loglog(fig, ax, "spacecraft N (swarm_N)", "smoothing time (s)", "Smoothing time against N", args.figure)
 
 
 def main():
