@@ -5,10 +5,12 @@ For each scenario file it runs formation-plan with the file's own settings once 
 alternation and from the same planner seed, and prints a Markdown table of the smoothing time, the
 cost, the certified minimum margin, the outcome and whether the trajectory was called feasible. A
 variant is SMOOTHER or SMOOTHER:DYNAMICS (the file's dynamics key replaced), e.g. scp, ipopt and
-ipopt:euler (the smoother as it was before the zoh model, issue 14's speed reference).
+ipopt:euler (the smoother as it was before the zoh model, issue 14's speed reference). A variant
+written base/SMOOTHER[:DYNAMICS] runs --baseline-app instead of --app (an older formation-plan, to
+compare a change with the program before it in the same run).
 
     scripts/compare_smoothers.py --app build/apps/formation-plan [--variants scp,ipopt,ipopt:euler]
-        [--repeat N] [--out DIR] [SCENARIO.yaml ...]
+        [--baseline-app PREFIX/bin/formation-plan] [--repeat N] [--out DIR] [SCENARIO.yaml ...]
 """
 import argparse
 import glob
@@ -24,12 +26,16 @@ from compare_dynamics import SOURCE, cell, run, with_dynamics
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--app", required=True, help="the formation-plan program")
-    parser.add_argument("--variants", default="scp,ipopt,ipopt:euler", help="comma-separated SMOOTHER[:DYNAMICS]")
+    parser.add_argument("--variants", default="scp,ipopt,ipopt:euler",
+                        help="comma-separated [base/]SMOOTHER[:DYNAMICS]")
+    parser.add_argument("--baseline-app", default=None, help="the formation-plan of the base/ variants")
     parser.add_argument("--repeat", type=int, default=1, help="runs per variant (the median time is shown)")
     parser.add_argument("--out", default=None, help="where the runs' result directories go (default: a temp dir)")
     parser.add_argument("scenarios", nargs="*", help="scenario files (default: every formation file)")
     args = parser.parse_args()
     variants = [v.split(":") for v in args.variants.split(",")]
+    if any(v[0].startswith("base/") for v in variants) and args.baseline_app is None:
+        parser.error("a base/ variant needs --baseline-app")
     scenarios = args.scenarios or sorted(
         s for s in glob.glob(os.path.join(SOURCE, "scenarios", "*.yaml")) if "kind: plane" not in open(s).read())
     root = args.out or tempfile.mkdtemp(prefix="compare_smoothers_")
@@ -47,11 +53,13 @@ def main():
         for attempt in range(args.repeat):
             for v in variants:
                 label = ":".join(v)
-                directory = os.path.join(root, label.replace(":", "_"))
+                directory = os.path.join(root, label.replace(":", "_").replace("/", "_"))
                 os.makedirs(directory, exist_ok=True)
                 source = with_dynamics(scenario, v[1], directory) if len(v) > 1 else scenario
-                results[label].append(run(args.app, source, os.path.join(directory, f"{name}_{attempt}"),
-                                          ["--smoother", v[0]]))
+                base = v[0].startswith("base/")
+                results[label].append(run(args.baseline_app if base else args.app, source,
+                                          os.path.join(directory, f"{name}_{attempt}"),
+                                          ["--smoother", v[0][len("base/"):] if base else v[0]]))
         row = f"| {name} |"
         count = None
         for v in variants:

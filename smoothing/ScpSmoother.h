@@ -30,8 +30,8 @@ namespace ompl_formation
           exactly); otherwise it is undone and its trust region halved. A kept move that used its
           trust region doubles it.
         It stops when an iteration undid no move and improved (or predicted to improve) the cost by
-        less than getTolerance() (relative), every trust region is below getMinTrustRegion() times its initial value, or at the iteration
-        or time limit. */
+        less than getTolerance() (relative), every trust region is below getMinTrustRegion() times its initial
+       value, or at the iteration or time limit. */
     class ScpSmoother : public Smoother
     {
       public:
@@ -80,6 +80,12 @@ namespace ompl_formation
         /** \brief See setThreads(). */
         unsigned int getThreads() const { return threads_; }
 
+        /** \brief Most spacecraft in one cluster, a joint program for the tightest pairs (1: every
+            spacecraft alone, every pair's rows split); default 4. */
+        void setClusterSize(unsigned int size);
+        /** \brief See setClusterSize(). */
+        unsigned int getClusterSize() const { return clusterSize_; }
+
         /** \brief Per spacecraft (the only decomposition). */
         Decomposition decompositionFor(unsigned int,
                                        Scenario::Dynamics = Scenario::Dynamics::Zoh) const override
@@ -103,6 +109,7 @@ namespace ompl_formation
         double tolerance_{1e-4};
         double timeLimit_{120.0};
         unsigned int threads_{0};
+        unsigned int clusterSize_{2};
         unsigned int qpCount_{0}, qpFailures_{0};
     };
 }  // namespace ompl_formation

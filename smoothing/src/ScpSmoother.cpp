@@ -13,6 +13,7 @@
 #include <ompl/util/Console.h>
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -81,6 +82,238 @@ namespace ompl_formation
             double radius;
         };
 
+        /** The collision rows of pair \a pair in step \a k: the pair's control points \a a (of its
+            first spacecraft) and \a b, and the separating direction \a eta from b to a. */
+        struct CollisionRow
+        {
+            unsigned int k;
+            std::size_t pair;
+            std::array<Eigen::Vector3d, 3> a, b;
+            Eigen::Vector3d eta;
+        };
+
+        /** The row of constraint \a constraint (of the others) at point \a k: its safe margin and its
+            gradient in each of its spacecraft's (r, phi), in the order of its spacecraft(). */
+        struct PointRow
+        {
+            unsigned int k;
+            std::size_t constraint;
+            double margin;
+            std::vector<Eigen::Matrix<double, 6, 1>> g;
+        };
+
+        /** Rows G x <= h over a cluster's joint variables (G as triplets), and the cost of the
+            variables they add after the programs' (elastic shortfalls). */
+        struct JointRows
+        {
+            std::vector<Eigen::Triplet<double>> g;
+            std::vector<double> h, extraCost;
+        };
+
+        /** A pair to cluster: tighter pairs (lower \a priority) first. */
+        struct Link
+        {
+            double priority;
+            unsigned int i, j;
+        };
+
+        /** The units of one iteration: the spacecraft with a program, grouped into clusters of at most
+            \a limit by \a links, tightest first: two units merge when their sizes sum to at most
+            \a limit. Sorted members, units in order of their first member (deterministic). */
+        std::vector<std::vector<unsigned int>> clusters(
+            unsigned int n, std::vector<Link> links,
+            const std::vector<std::unique_ptr<ScpSubproblem>> &programs, unsigned int limit)
+        {
+            std::vector<unsigned int> root(n), size(n, 1);
+            for (unsigned int i = 0; i < n; ++i)
+                root[i] = i;
+            const auto find = [&](unsigned int i)
+            {
+                while (root[i] != i)
+                    i = root[i] = root[root[i]];
+                return i;
+            };
+            std::stable_sort(links.begin(), links.end(),
+                             [](const Link &a, const Link &b) { return a.priority < b.priority; });
+            for (const Link &link : links)
+            {
+                if (!programs[link.i] || !programs[link.j])
+                    continue;
+                const unsigned int a = find(link.i), b = find(link.j);
+                if (a == b || size[a] + size[b] > limit)
+                    continue;
+                root[std::max(a, b)] = std::min(a, b);
+                size[std::min(a, b)] += size[std::max(a, b)];
+            }
+            std::vector<std::vector<unsigned int>> units;
+            std::vector<int> unitOfRoot(n, -1);
+            for (unsigned int i = 0; i < n; ++i)
+            {
+                if (!programs[i])
+                    continue;
+                const unsigned int r = find(i);
+                if (unitOfRoot[r] < 0)
+                {
+                    unitOfRoot[r] = static_cast<int>(units.size());
+                    units.emplace_back();
+                }
+                units[static_cast<std::size_t>(unitOfRoot[r])].push_back(i);
+            }
+            return units;
+        }
+
+        /** The first column of each of \a parts in their joint variables. */
+        std::vector<int> columnOffsets(const std::vector<InteriorPointQp::Problem> &parts)
+        {
+            std::vector<int> offsets;
+            int next = 0;
+            for (const InteriorPointQp::Problem &part : parts)
+            {
+                offsets.push_back(next);
+                next += static_cast<int>(part.q.size());
+            }
+            return offsets;
+        }
+
+        /** The joint rows of a cluster, \a members, over their joint variables (\a offsets, \a columns
+            in all):
+            - per pair of \a rows, eta . (P_i - P_j) >= min(R, now) on the three relative control points
+              of its step (any point satisfying them keeps the pair R apart over the whole step; where
+              the current trajectory does not meet R, not worse);
+            - per row of \a points, the constraint linearized in all its spacecraft at once,
+              sum_s g_s . (r_s - r-bar_s, phi_s) >= -margin, elastic as the per-spacecraft rows are (a
+              shortfall up to what is missing now, at 100 times the spacecraft's \a costs per unit). */
+        JointRows jointRows(const std::vector<CollisionRow> &rows,
+                            const std::vector<const PointRow *> &points, const std::vector<Pair> &pairs,
+                            const std::vector<const FormationConstraint *> &others,
+                            const std::vector<std::unique_ptr<ScpSubproblem>> &programs,
+                            const std::vector<unsigned int> &members, const std::vector<int> &offsets,
+                            int columns, const std::vector<double> &costs)
+        {
+            const auto offsetOf = [&](unsigned int i)
+            {
+                const auto at = std::lower_bound(members.begin(), members.end(), i);
+                assert(at != members.end() && *at == i);
+                return offsets[static_cast<std::size_t>(at - members.begin())];
+            };
+            JointRows joint;
+            std::vector<std::pair<int, double>> terms;
+            const auto add = [&](double h)
+            {
+                const int index = static_cast<int>(joint.h.size());
+                for (const auto &[column, coefficient] : terms)
+                    joint.g.emplace_back(index, column, coefficient);
+                joint.h.push_back(h);
+            };
+            for (const CollisionRow &row : rows)
+            {
+                const Pair &p = pairs[row.pair];
+                for (unsigned int m = 0; m < 3; ++m)
+                {
+                    const double target = std::min(p.radius, row.eta.dot(row.a[m] - row.b[m]));
+                    terms.clear();
+                    // -eta . P_i + eta . P_j <= -target, the fixed control points' values on the right.
+                    const double fixed =
+                        programs[p.i]->controlPointTerms(row.k, m, -row.eta, offsetOf(p.i), terms) +
+                        programs[p.j]->controlPointTerms(row.k, m, row.eta, offsetOf(p.j), terms);
+                    if (!terms.empty())
+                        add(-target - fixed);
+                }
+            }
+            for (const PointRow *row : points)
+            {
+                const std::vector<unsigned int> sc = others[row->constraint]->spacecraft();
+                terms.clear();
+                // -sum_s g_s . (r_s, phi_s) - sigma <= margin - sum_s g_s . r-bar_s.
+                double h = row->margin, penalty = 0.0;
+                for (std::size_t s = 0; s < sc.size(); ++s)
+                {
+                    h += programs[sc[s]]->pointTerms(row->k, -row->g[s], offsetOf(sc[s]), terms);
+                    penalty += 100.0 * std::max(costs[sc[s]], 1e-6);
+                }
+                if (row->margin < 0.0)
+                {
+                    const int sigma = columns + static_cast<int>(joint.extraCost.size());
+                    joint.extraCost.push_back(penalty);
+                    terms.emplace_back(sigma, -1.0);
+                    add(h);
+                    terms.assign({{sigma, -1.0}});
+                    add(0.0);
+                    terms.assign({{sigma, 1.0}});
+                    add(-row->margin);
+                }
+                else
+                    add(h);
+            }
+            return joint;
+        }
+
+        /** Appends the entries of \a from, shifted by (\a row, \a column), to \a to. */
+        void appendShifted(const Eigen::SparseMatrix<double> &from, int row, int column,
+                           std::vector<Eigen::Triplet<double>> &to)
+        {
+            for (int c = 0; c < from.outerSize(); ++c)
+                for (Eigen::SparseMatrix<double>::InnerIterator it(from, c); it; ++it)
+                    to.emplace_back(static_cast<int>(it.row()) + row, static_cast<int>(it.col()) + column,
+                                    it.value());
+        }
+
+        /** The block-diagonal program of \a parts (their variables at \a offsets) with \a rows appended
+            to its inequalities. */
+        InteriorPointQp::Problem jointProblem(const std::vector<InteriorPointQp::Problem> &parts,
+                                              const std::vector<int> &offsets, const JointRows &rows)
+        {
+            int n = 0, p = 0, m = 0;
+            for (const InteriorPointQp::Problem &part : parts)
+            {
+                n += static_cast<int>(part.q.size());
+                p += static_cast<int>(part.b.size());
+                m += static_cast<int>(part.h.size());
+            }
+            const int extra = static_cast<int>(rows.h.size()), columns = n;
+            n += static_cast<int>(rows.extraCost.size());
+            InteriorPointQp::Problem joint;
+            joint.q.resize(n);
+            for (std::size_t c = 0; c < rows.extraCost.size(); ++c)
+                joint.q(columns + static_cast<int>(c)) = rows.extraCost[c];
+            joint.b.resize(p);
+            joint.h.resize(m + extra);
+            std::vector<Eigen::Triplet<double>> pt, at, gt = rows.g;
+            for (Eigen::Triplet<double> &t : gt)
+                t = Eigen::Triplet<double>(t.row() + m, t.col(), t.value());
+            int equalities = 0, inequalities = 0;
+            for (std::size_t s = 0; s < parts.size(); ++s)
+            {
+                const InteriorPointQp::Problem &part = parts[s];
+                joint.q.segment(offsets[s], part.q.size()) = part.q;
+                joint.b.segment(equalities, part.b.size()) = part.b;
+                joint.h.segment(inequalities, part.h.size()) = part.h;
+                appendShifted(part.P, offsets[s], offsets[s], pt);
+                appendShifted(part.A, equalities, offsets[s], at);
+                appendShifted(part.G, inequalities, offsets[s], gt);
+                equalities += static_cast<int>(part.b.size());
+                inequalities += static_cast<int>(part.h.size());
+            }
+            for (int r = 0; r < extra; ++r)
+                joint.h(m + r) = rows.h[static_cast<std::size_t>(r)];
+            joint.P.resize(n, n);
+            joint.P.setFromTriplets(pt.begin(), pt.end());
+            joint.A.resize(p, n);
+            joint.A.setFromTriplets(at.begin(), at.end());
+            joint.G.resize(m + extra, n);
+            joint.G.setFromTriplets(gt.begin(), gt.end());
+            return joint;
+        }
+
+        /** 1/2 x'Px + q'x of \a problem. */
+        double objective(const InteriorPointQp::Problem &problem, const Eigen::VectorXd &x)
+        {
+            double value = problem.q.dot(x);
+            if (problem.P.nonZeros() > 0)
+                value += 0.5 * x.dot(problem.P * x);
+            return value;
+        }
+
         /** Copies spacecraft \a i's samples of \a from into \a to. */
         void copySpacecraft(const Trajectory &from, unsigned int i, Trajectory &to)
         {
@@ -121,6 +354,11 @@ namespace ompl_formation
     void ScpSmoother::setTolerance(double tolerance)
     {
         tolerance_ = positive(tolerance, "the tolerance");
+    }
+
+    void ScpSmoother::setClusterSize(unsigned int size)
+    {
+        clusterSize_ = static_cast<unsigned int>(positive(size, "the cluster size"));
     }
 
     void ScpSmoother::setTimeLimit(double seconds)
@@ -217,6 +455,13 @@ namespace ompl_formation
         std::vector<char> moving(n, 0), solved(n, 0), recentlyRejected(n, 0);
         std::vector<double> translation(n), rotation(n);
         std::vector<GradientEntry> gradient;
+        std::vector<CollisionRow> rows;
+        std::vector<double> gap(pairs.size());
+        std::vector<unsigned int> unitOf(n, 0);
+        std::vector<std::vector<CollisionRow>> jointCollisions;
+        std::vector<PointRow> pointRows;
+        std::vector<std::vector<const PointRow *>> jointPointRows;
+        std::vector<Link> links;
         while (iteration < maxIterations_)
         {
             if (elapsed() > timeLimit_)
@@ -243,8 +488,10 @@ namespace ompl_formation
                                               : nullptr;
                         });
 
-            // Collision half-spaces, split at the pair's middle, for the pairs whose control points'
-            // boxes, grown by the trust regions, come within the safe radius (SpatialGrid).
+            // Collision rows for the pairs whose control points' boxes, grown by the trust regions, come
+            // within the safe radius (SpatialGrid); each pair's gap is its least margin over the rows.
+            rows.clear();
+            std::fill(gap.begin(), gap.end(), std::numeric_limits<double>::infinity());
             for (unsigned int k = 0; k < last && !pairs.empty(); ++k)
             {
                 for (unsigned int i = 0; i < n; ++i)
@@ -269,63 +516,151 @@ namespace ompl_formation
                     const Pair &p = pairs[found->second];
                     if (!programs[p.i] && !programs[p.j])
                         continue;
-                    const auto a = controlPoints(x, k, p.i), b = controlPoints(x, k, p.j);
-                    const std::array<Eigen::Vector3d, 3> d{a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-                    const Eigen::Vector3d eta = separatingDirection(d);
+                    CollisionRow row{
+                        k, found->second, controlPoints(x, k, p.i), controlPoints(x, k, p.j), {}};
+                    std::array<Eigen::Vector3d, 3> d;
                     for (unsigned int m = 0; m < 3; ++m)
-                    {
-                        const double now = eta.dot(d[m]);
-                        const double half = 0.5 * (std::min(p.radius, now) - now);
-                        if (programs[p.i])
-                            programs[p.i]->addControlPointRow(k, m, eta, eta.dot(a[m]) + half);
-                        if (programs[p.j])
-                            programs[p.j]->addControlPointRow(k, m, -eta, -eta.dot(b[m]) + half);
-                    }
+                        d[m] = row.a[m] - row.b[m];
+                    row.eta = separatingDirection(d);
+                    for (unsigned int m = 0; m < 3; ++m)
+                        gap[row.pair] = std::min(gap[row.pair], row.eta.dot(d[m]) - p.radius);
+                    rows.push_back(row);
                 }
             }
 
-            // Pointing and other constraints at the free points.
+            // Pointing and other constraints at the free points whose margin can be used up inside the
+            // trust regions.
+            pointRows.clear();
             for (unsigned int k = 1; k < last && !others.empty(); ++k)
             {
                 const FormationSnapshot snap = x.snapshot(k);
-                for (const FormationConstraint *c : others)
+                for (std::size_t o = 0; o < others.size(); ++o)
                 {
+                    const FormationConstraint *c = others[o];
                     const double margin = c->margin(snap, ConstraintLimit::Safe);
                     if (margin > c->stepBound(snap, translation, rotation))
                         continue;
-                    const std::vector<unsigned int> sc = c->spacecraft();
-                    gradient.clear();
+                    PointRow row{k, o, margin, {}};
                     c->gradient(snap, AttitudeCoordinates::RotationVector, gradient);
-                    // A margin the current trajectory lacks (it meets the true limit but not the
-                    // safe one) is asked for in full, elastically: the shortfall, at most what is
-                    // missing now, is penalized in the cost (the fuel of the spacecraft per 0.01
-                    // of margin), so the trajectory recovers its safety gap as fast as the trust
-                    // region allows.
-                    const double parts = static_cast<double>(sc.size());
-                    const double share = -margin / parts, shortfall = std::max(0.0, -margin) / parts;
-                    for (const unsigned int i : sc)
+                    for (const unsigned int i : c->spacecraft())
                     {
-                        if (!programs[i])
-                            continue;
                         Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
                         for (const GradientEntry &e : gradient)
                             if (e.index / 6 == i)
                                 g(static_cast<int>(e.index % 6)) += e.value;
-                        programs[i]->addPointRow(k, g, share, shortfall, 100.0 * std::max(costs[i], 1e-6));
+                        row.g.push_back(g);
                     }
+                    gradient.clear();
+                    pointRows.push_back(std::move(row));
                 }
             }
 
-            // Solve, propagate and steer each spacecraft's move into y.
+            // Clusters: the moving spacecraft of the tightest pairs, merged pair by pair while a cluster
+            // stays within the size limit, solve one joint program.
+            // Links: the collision pairs that could close their gap inside the trust regions (along eta
+            // each control point moves at most sqrt(3) epsR), least gap relative to the safe radius
+            // first, and the two spacecraft of a pointing row: before the collision pairs on odd
+            // iterations, after them on even ones, so that a size limit that parts a pair in one
+            // iteration joins it in the next.
+            links.clear();
+            if (clusterSize_ > 1)
+            {
+                for (const PointRow &row : pointRows)
+                {
+                    const std::vector<unsigned int> sc = others[row.constraint]->spacecraft();
+                    if (sc.size() == 2)
+                        links.push_back(
+                            {iteration % 2 == 1 ? -2.0 : std::numeric_limits<double>::max(), sc[0], sc[1]});
+                }
+                for (std::size_t c = 0; c < pairs.size(); ++c)
+                {
+                    const Pair &p = pairs[c];
+                    if (gap[c] <= sqrt3 * (epsR[p.i] + epsR[p.j]))
+                        links.push_back({gap[c] / p.radius, p.i, p.j});
+                }
+            }
+            const std::vector<std::vector<unsigned int>> units = clusters(n, links, programs, clusterSize_);
+            const auto sameUnit = [&](const std::vector<unsigned int> &sc)
+            {
+                for (const unsigned int i : sc)
+                    if (!programs[i] || unitOf[i] != unitOf[sc[0]])
+                        return false;
+                return units[unitOf[sc[0]]].size() > 1;
+            };
+            for (unsigned int u = 0; u < units.size(); ++u)
+                for (const unsigned int i : units[u])
+                    unitOf[i] = u;
+
+            // A pair of one cluster gets the exact rows eta . (P_i - P_j) >= R, a joint row of its program;
+            // any other pair's are split at the pair's middle: each spacecraft keeps its own side, so
+            // any mix of moved and unmoved units stays collision-free.
+            for (std::vector<CollisionRow> &list : jointCollisions)
+                list.clear();
+            jointCollisions.resize(units.size());
+            for (const CollisionRow &row : rows)
+            {
+                const Pair &p = pairs[row.pair];
+                if (programs[p.i] && programs[p.j] && unitOf[p.i] == unitOf[p.j])
+                {
+                    jointCollisions[unitOf[p.i]].push_back(row);
+                    continue;
+                }
+                for (unsigned int m = 0; m < 3; ++m)
+                {
+                    const double now = row.eta.dot(row.a[m] - row.b[m]);
+                    const double half = 0.5 * (std::min(p.radius, now) - now);
+                    if (programs[p.i])
+                        programs[p.i]->addControlPointRow(row.k, m, row.eta, row.eta.dot(row.a[m]) + half);
+                    if (programs[p.j])
+                        programs[p.j]->addControlPointRow(row.k, m, -row.eta, -row.eta.dot(row.b[m]) + half);
+                }
+            }
+            // A constraint of one cluster's spacecraft gets one joint row, the others a row per
+            // spacecraft. A margin the current trajectory lacks (it meets the true limit but not the
+            // safe one) is asked for in full, elastically: the shortfall, at most what is missing
+            // now, is penalized in the cost (the fuel of the spacecraft per 0.01 of margin), so the
+            // trajectory recovers its safety gap as fast as the trust region allows.
+            for (std::vector<const PointRow *> &list : jointPointRows)
+                list.clear();
+            jointPointRows.resize(units.size());
+            for (const PointRow &row : pointRows)
+            {
+                const std::vector<unsigned int> sc = others[row.constraint]->spacecraft();
+                if (sc.size() > 1 && sameUnit(sc))
+                {
+                    jointPointRows[unitOf[sc[0]]].push_back(&row);
+                    continue;
+                }
+                const double parts = static_cast<double>(sc.size());
+                const double share = -row.margin / parts, shortfall = std::max(0.0, -row.margin) / parts;
+                for (std::size_t s = 0; s < sc.size(); ++s)
+                    if (programs[sc[s]])
+                        programs[sc[s]]->addPointRow(row.k, row.g[s], share, shortfall,
+                                                     100.0 * std::max(costs[sc[s]], 1e-6));
+            }
+
+            // Solve each unit's program, propagate and steer its spacecraft's moves into y.
             Trajectory y = x;
             const ZohDynamics &model = static_cast<const ZohDynamics &>(x.model());
-            parallelFor(n, threads,
-                        [&](unsigned int i)
+            parallelFor(static_cast<unsigned int>(units.size()), threads,
+                        [&](unsigned int u)
                         {
-                            solved[i] = 0;
-                            if (!programs[i])
-                                return;
-                            const InteriorPointQp::Solution s = solvers[i].solve(programs[i]->problem());
+                            const std::vector<unsigned int> &members = units[u];
+                            for (const unsigned int i : members)
+                                solved[i] = 0;
+                            std::vector<InteriorPointQp::Problem> parts;
+                            for (const unsigned int i : members)
+                                parts.push_back(programs[i]->problem());
+                            const std::vector<int> offsets = columnOffsets(parts);
+                            const InteriorPointQp::Solution s =
+                                members.size() == 1
+                                    ? solvers[members[0]].solve(parts[0])
+                                    : solvers[members[0]].solve(jointProblem(
+                                          parts, offsets,
+                                          jointRows(jointCollisions[u], jointPointRows[u], pairs, others,
+                                                    programs, members, offsets,
+                                                    offsets.back() + static_cast<int>(parts.back().q.size()),
+                                                    costs)));
                             // The step is propagated exactly and certified afterwards, so a solve stopped
                             // at its iteration limit close to feasible is as good a proposal.
                             const bool usable = s.status == InteriorPointQp::Status::Solved ||
@@ -334,49 +669,68 @@ namespace ompl_formation
                             if (!usable)
                             {
                                 OMPL_DEBUG(
-                                    "scp: spacecraft %u: program %s after %d iterations (primal "
+                                    "scp: spacecraft %u (of %zu): program %s after %d iterations (primal "
                                     "residual %g, dual %g, gap %g)",
-                                    i, statusName(s.status).c_str(), s.iterations, s.primalResidual,
-                                    s.dualResidual, s.gap);
+                                    members[0], members.size(), statusName(s.status).c_str(), s.iterations,
+                                    s.primalResidual, s.dualResidual, s.gap);
                                 return;
                             }
-                            solved[i] = 1;
-                            predicted[i] = programs[i]->currentCost() - s.objective;
-                            use[i] = programs[i]->regionUse(s.x);
-                            programs[i]->writeInputs(s.x, y);
-                            propagate(y, i);
-                            if (model.steerToRest(y, i, goalPosition[i], goalAttitude[i]) > 1e-9)
-                                solved[i] = 0;
+                            for (std::size_t m = 0; m < members.size(); ++m)
+                            {
+                                const unsigned int i = members[m];
+                                const Eigen::VectorXd part = s.x.segment(offsets[m], parts[m].q.size());
+                                solved[i] = 1;
+                                predicted[i] = programs[i]->currentCost() - objective(parts[m], part);
+                                use[i] = programs[i]->regionUse(part);
+                                programs[i]->writeInputs(part, y);
+                                propagate(y, i);
+                                if (model.steerToRest(y, i, goalPosition[i], goalAttitude[i]) > 1e-9)
+                                    solved[i] = 0;
+                            }
                         });
 
-            // Keep the moves that lower the cost; then undo, until none is left, the moves of the
-            // spacecraft of every constraint that is not proven over the whole motion.
+            // Keep the units' moves that lower their cost; then undo, until none is left, the moves of
+            // the units of every constraint that is not proven over the whole motion (a cluster is
+            // kept or undone whole: only its joint rows keep its own pairs apart).
             std::vector<char> changed(n, 0), rejected(n, 0);
             std::vector<double> newCost(n);
             bool progress = false;
-            for (unsigned int i = 0; i < n; ++i)
+            const double scale = std::max(before / n, 1e-12);
+            for (const std::vector<unsigned int> &members : units)
             {
-                if (!programs[i])
-                    continue;
                 ++qpCount_;
-                if (!solved[i])
+                bool usable = true, bounded = true;
+                double was = 0.0, now = 0.0, expected = 0.0;
+                for (const unsigned int i : members)
                 {
-                    ++qpFailures_;
-                    rejected[i] = 1;
-                    copySpacecraft(x, i, y);
+                    usable = usable && solved[i];
+                    if (!usable)
+                        break;
+                    newCost[i] = SmoothingCost::evaluate(y, i, cost);
+                    bounded = bounded && getVerifier().boundsExcursion(y, i) <= 1e-9;
+                    was += costs[i];
+                    now += newCost[i];
+                    expected += predicted[i];
+                }
+                const double size = static_cast<double>(members.size());
+                if (usable && expected > tolerance_ * scale * size)
+                    progress = true;
+                if (usable && bounded && now < was - 1e-12 * scale * size)
+                {
+                    for (const unsigned int i : members)
+                        changed[i] = 1;
                     continue;
                 }
-                newCost[i] = SmoothingCost::evaluate(y, i, cost);
-                const double scale = std::max(before / n, 1e-12);
-                if (predicted[i] > tolerance_ * scale)
-                    progress = true;
-                if (newCost[i] < costs[i] - 1e-12 * scale && getVerifier().boundsExcursion(y, i) <= 1e-9)
-                    changed[i] = 1;
+                if (!usable)
+                    ++qpFailures_;
                 else
+                    OMPL_DEBUG(
+                        "scp: spacecraft %u (of %zu): move undone, cost %.8g -> %.8g (predicted "
+                        "decrease %.3g)",
+                        members[0], members.size(), was, now, expected);
+                for (const unsigned int i : members)
                 {
-                    OMPL_DEBUG("scp: spacecraft %u: move undone, cost %.8g -> %.8g (predicted decrease %.3g)",
-                               i, costs[i], newCost[i], predicted[i]);
-                    if (predicted[i] > tolerance_ * scale)
+                    if (!usable || expected > tolerance_ * scale * size)
                         rejected[i] = 1;
                     copySpacecraft(x, i, y);
                 }
@@ -407,20 +761,20 @@ namespace ompl_formation
                         continue;
                     OMPL_DEBUG("scp: %s not proven (bound %g): its spacecraft's moves undone",
                                toCheck[c]->name().c_str(), bounds[c]);
-                    for (const unsigned int i : toCheck[c]->spacecraft())
-                        if (changed[i])
-                        {
-                            changed[i] = 0;
-                            rejected[i] = 1;
-                            touched[i] = 1;
-                            copySpacecraft(x, i, y);
-                            undone = true;
-                        }
+                    for (const unsigned int j : toCheck[c]->spacecraft())
+                        if (changed[j])
+                            for (const unsigned int i : units[unitOf[j]])
+                            {
+                                changed[i] = 0;
+                                rejected[i] = 1;
+                                touched[i] = 1;
+                                copySpacecraft(x, i, y);
+                                undone = true;
+                            }
                 }
                 if (!undone)
                     break;
             }
-
             for (unsigned int i = 0; i < n; ++i)
             {
                 if (changed[i])

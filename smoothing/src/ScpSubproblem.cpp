@@ -181,16 +181,29 @@ namespace ompl_formation
     void ScpSubproblem::addControlPointRow(unsigned int k, unsigned int point, const Eigen::Vector3d &a,
                                            double b)
     {
-        assert(k < numSteps_ && point < 3);
         // Control points of the fixed ends (r(0), r(0) + v(0) dt / 2, r(K)) cannot move: their rows are
-        // constants the caller made hold.
-        if ((k == 0 && point < 2) || (k + 1 == numSteps_ && point == 2))
-            return;
+        // constants the caller made hold (no terms).
         std::vector<std::pair<int, double>> terms;
+        controlPointTerms(k, point, -a, 0, terms);
+        if (!terms.empty())
+            addInequality(terms, -b);
+    }
+
+    double ScpSubproblem::controlPointTerms(unsigned int k, unsigned int point, const Eigen::Vector3d &a,
+                                            int offset, std::vector<std::pair<int, double>> &terms) const
+    {
+        assert(k < numSteps_ && point < 3);
+        double fixed = 0.0;
+        const bool end = (k == 0 && point < 2) || (k + 1 == numSteps_ && point == 2);
         for (int c = 0; c < 3; ++c)
-            for (const auto &[column, coefficient] : controlPoint(k, point, c, -a(c)))
-                terms.emplace_back(column, coefficient);
-        addInequality(terms, -b);
+        {
+            if (end)
+                fixed += a(c) * currentControlPoint(k, point, c);
+            else
+                for (const auto &[column, coefficient] : controlPoint(k, point, c, a(c)))
+                    terms.emplace_back(column + offset, coefficient);
+        }
+        return fixed;
     }
 
     void ScpSubproblem::addPointRow(unsigned int k, const Eigen::Matrix<double, 6, 1> &g, double b,
@@ -206,14 +219,22 @@ namespace ompl_formation
             addInequality({{sigma, -1.0}}, 0.0);
             addInequality({{sigma, 1.0}}, shortfall);
         }
-        double offset = 0.0;
+        const double offset = pointTerms(k, -g, 0, terms);
+        addInequality(terms, -b + offset);
+    }
+
+    double ScpSubproblem::pointTerms(unsigned int k, const Eigen::Matrix<double, 6, 1> &g, int offset,
+                                     std::vector<std::pair<int, double>> &terms) const
+    {
+        assert(k >= 1 && k < numSteps_);
+        double value = 0.0;
         for (int c = 0; c < 3; ++c)
         {
-            terms.emplace_back(var(k, position + c), -g(c));
-            terms.emplace_back(var(k, attitude + c), -g(3 + c));
-            offset += g(c) * current_.at(k, i_).position(c);
+            terms.emplace_back(var(k, position + c) + offset, g(c));
+            terms.emplace_back(var(k, attitude + c) + offset, g(3 + c));
+            value += g(c) * current_.at(k, i_).position(c);
         }
-        addInequality(terms, -b - offset);
+        return value;
     }
 
     InteriorPointQp::Problem ScpSubproblem::problem() const

@@ -55,6 +55,17 @@ namespace ompl_formation
         void addPointRow(unsigned int k, const Eigen::Matrix<double, 6, 1> &g, double b,
                          double shortfall = 0.0, double penalty = 0.0);
 
+        /** \brief Appends to \a terms the terms (column + \a offset, coefficient) of a . P, P control
+            point \a point of step \a k (as in addControlPointRow()), for a row that spans several
+            programs (ScpSmoother's clusters). A control point of the fixed ends has no terms: its
+            value a . P is returned instead (0 otherwise). */
+        double controlPointTerms(unsigned int k, unsigned int point, const Eigen::Vector3d &a, int offset,
+                                 std::vector<std::pair<int, double>> &terms) const;
+        /** \brief Appends to \a terms the terms (column + \a offset, coefficient) of g . (r(k), phi(k)) at
+            point \a k (1..K-1), for a row that spans several programs; returns g . (r-bar(k), 0), so
+            that the terms less it are the row of addPointRow(). */
+        double pointTerms(unsigned int k, const Eigen::Matrix<double, 6, 1> &g, int offset,
+                          std::vector<std::pair<int, double>> &terms) const;
         /** \brief The QP (InteriorPointQp's form). */
         InteriorPointQp::Problem problem() const;
         /** \brief The variables of spacecraft i's motion in \a trajectory (same steps): its states,

@@ -4,6 +4,7 @@
 
 #include "ompl_formation/smoothing/IpoptSmoother.h"
 #include "ompl_formation/smoothing/ScpSmoother.h"
+#include "ompl_formation/smoothing/SmoothingCost.h"
 #include "ompl_formation/smoothing/TimeParameterization.h"
 
 #include <ompl/util/RandomNumbers.h>
@@ -106,6 +107,69 @@ TEST_CASE("SCP: crossing pairs, pointing at each other, within 3% of the joint I
         FormationSetup setup(smoothing_test::scenario(name));
         smoothNearIpopt(setup, plannedStart(setup));
     }
+}
+
+namespace
+{
+    // sc1 passes sc2, which is at rest at the origin and must end there (R = 2, 20 steps of 1 s).
+    const char *const passing = R"(
+name: passing_at_rest
+description: one spacecraft passes another that is at rest on its straight line
+seed_reference: "section 2.2.2, Eq. 2.35"
+workspace: {lower: [-12, -12, -12], upper: [12, 12, 12]}
+collision_radius: 2
+safety_margin: 0.02
+inertia: [1, 1, 1]
+spacecraft:
+  - name: sc1
+    start: {position: [-10, 0, 0], attitude: {quaternion: [0, 0, 0, 1]}}
+    goal: {position: [10, 0, 0], attitude: {quaternion: [0, 0, 0, 1]}}
+  - name: sc2
+    start: {position: [0, 0, 0], attitude: {quaternion: [0, 0, 0, 1]}}
+    goal: {position: [0, 0, 0], attitude: {quaternion: [0, 0, 0, 1]}}
+smoother: {total_time: 20, time_step: 1}
+)";
+}  // namespace
+
+TEST_CASE("SCP: a pass by a spacecraft at rest shares the clearance in a cluster, not in the split",
+          "[smoothing]")
+{
+    // Quadratic cost, no turn, held inputs: J = dt sum |u|^2 over the forces u, linear in the motion.
+    // Alone, sc1's optimum u* is the straight line, J* = 12 |D|^2 / (dt^3 K (K^2 - 1)) = 12 * 400 /
+    // (20 * 399) (ClosedFormTest). Any other sc1 is u* + e with e of zero ends, which is orthogonal to
+    // u* (the least-norm input of the end conditions), so it costs J* + J(e); sc2 at rest costs 0.
+    // The split's result (sc2 at rest, sc1 = u* + e) has the same relative motion as sc1 = u* + e / 2,
+    // sc2 = -e / 2, which costs J* + J(e) / 2: the joint optimum is at most J* + (J_split - J*) / 2,
+    // and it shares the deviation (swapping e1 and -e2 keeps the relative motion and the cost). The
+    // split cannot share: at rest sc2's rows hold and any move costs, so its program keeps it at rest.
+    Scenario scenario = ScenarioLoader::parse(passing, "passing_at_rest");
+    scenario.dynamics = Scenario::Dynamics::Zoh;
+    FormationSetup setup(scenario);
+    const Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
+    const Trajectory initial =
+        discretize(setup, smoothing_test::path(setup, {{{Eigen::Vector3d(0.0, 3.0, 0.0), identity},
+                                                        {Eigen::Vector3d::Zero(), identity}}}));
+    REQUIRE(initial.numSteps() == 20);
+    const double alone = 12.0 * 400.0 / (20.0 * 399.0);
+    ScpSmoother split(setup), clustered(setup);
+    split.setCostType(CostType::Quadratic);
+    split.setClusterSize(1);
+    clustered.setCostType(CostType::Quadratic);
+    REQUIRE(clustered.getClusterSize() >= 2);
+    const SmoothingResult a = split.smooth(initial), b = clustered.smooth(initial);
+    checkSound(a);
+    checkSound(b);
+    CHECK(a.costLowerBound == Approx(alone).epsilon(1e-9));
+    CHECK(SmoothingCost::evaluate(a.trajectory, 1, CostType::Quadratic) == 0.0);
+    REQUIRE(a.costAfter > 1.1 * alone);
+    CHECK(b.costAfter <= (alone + 0.5 * (a.costAfter - alone)) * 1.01);
+    CHECK(SmoothingCost::evaluate(b.trajectory, 1, CostType::Quadratic) ==
+          Approx(SmoothingCost::evaluate(b.trajectory, 0, CostType::Quadratic) - alone).epsilon(0.15));
+    IpoptSmoother ipopt(setup);
+    ipopt.setCostType(CostType::Quadratic);
+    const SmoothingResult reference = ipopt.smooth(initial);
+    REQUIRE(reference.feasible);
+    CHECK(b.costAfter <= 1.03 * reference.costAfter);
 }
 
 TEST_CASE("SCP: one thread or two give the same trajectory", "[smoothing]")
