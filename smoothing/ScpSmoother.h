@@ -22,11 +22,20 @@ namespace ompl_formation
           not meet a row (a middle control point inside R), the row asks only not to get worse.
         - Pointing and other constraints: linearized at the points (safe limit, >= 0, or not worse
           where negative); a row of two spacecraft is split into two halves, each a spacecraft's own.
+        - Clusters (getClusterSize() > 1): split rows have a non-cooperative fixed point (each
+          spacecraft optimal with the others held and the plane at the pair's middle, so a pair cannot
+          agree to share a clearance). The tightest pairs (least collision gap over the safe radius;
+          the two spacecraft of a pointing row, first on odd iterations and last on even ones) are
+          merged into clusters of at most getClusterSize() spacecraft, and a cluster solves one joint
+          program: its own pairs get the unsplit rows eta . (P_i - P_j) >= R, its pointing rows are
+          linearized in both spacecraft at once; rows to spacecraft outside it stay split. A cluster
+          is kept or undone whole (its cost is the sum of its members'), since only its joint rows
+          keep its own pairs apart.
         - Only rows that can become active inside the trust regions are written (screening).
         - The QPs are solved on getThreads() threads (InteriorPointQp), each spacecraft's inputs
           propagated under the held-input dynamics and steered to rest at its goal.
-        - A spacecraft's move is kept if its cost fell and every constraint it takes part in is proven
-          over the whole continuous motion (TrajectoryVerifier::certifiedMargins(), the workspace
+        - A spacecraft's (cluster's) move is kept if its cost fell and every constraint it takes part in is
+       proven over the whole continuous motion (TrajectoryVerifier::certifiedMargins(), the workspace
           exactly); otherwise it is undone and its trust region halved. A kept move that used its
           trust region doubles it.
         It stops when an iteration undid no move and improved (or predicted to improve) the cost by
@@ -80,8 +89,10 @@ namespace ompl_formation
         /** \brief See setThreads(). */
         unsigned int getThreads() const { return threads_; }
 
-        /** \brief Most spacecraft in one cluster, a joint program for the tightest pairs (1: every
-            spacecraft alone, every pair's rows split); default 4. */
+        /** \brief Most spacecraft in one cluster, one joint program for the tightest pairs (1: every
+            spacecraft alone, every pair's rows split, as before clusters); default 2 (measured in
+            docs/smoothing.md: larger clusters cost more time than they save fuel).
+            \throws std::invalid_argument on 0. */
         void setClusterSize(unsigned int size);
         /** \brief See setClusterSize(). */
         unsigned int getClusterSize() const { return clusterSize_; }

@@ -201,4 +201,5 @@ TEST_CASE("SCP: the euler model is refused, settings are checked", "[smoothing]"
     CHECK_THROWS_AS(scp.setAttitudeTrustRegion(-1.0), std::invalid_argument);
     CHECK_THROWS_AS(scp.setMaxIterations(0), std::invalid_argument);
     CHECK_THROWS_AS(scp.setTolerance(0.0), std::invalid_argument);
+    CHECK_THROWS_AS(scp.setClusterSize(0), std::invalid_argument);
 }
