@@ -13,13 +13,14 @@ DEBIAN_PACKAGES := cmake g++ make pkg-config libompl-dev libeigen3-dev coinor-li
 # `make sanitize`: the whole suite built with AddressSanitizer and UndefinedBehaviorSanitizer in its own
 # build directory (cmake/FormationSanitize.cmake), under clang so that the libFuzzer harnesses are built
 # and run too (SANITIZE_CXX=g++ works, without them); reports fail the test that raised them. The
-# suppressions and their reasons are in tests/sanitize/. SANITIZE_EXCLUDE is a ctest -E regex of tests
-# left out (docs/testing.md says which and why).
+# suppressions and their reasons are in tests/sanitize/. SANITIZE_EXCLUDE is a ctest -E regex of tests to
+# leave out (none by default). fast_unwind_on_malloc=0: full allocation stacks through
+# libraries without frame pointers (OMPL), so that a leak suppression can name the third-party function.
 SANITIZE_DIR ?= build-sanitize
 SANITIZE_CXX ?= clang++-14
 SANITIZE_PACKAGES := clang-14 libclang-rt-14-dev
 SANITIZE_EXCLUDE ?=
-SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 \
+SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:fast_unwind_on_malloc=0 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
 	UBSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/ubsan.supp:print_stacktrace=1:halt_on_error=1
 
