@@ -43,7 +43,9 @@ namespace ompl_formation
           trust region doubles it.
         It stops when an iteration undid no move and improved (or predicted to improve) the cost by
         less than getTolerance() (relative), every trust region is below getMinTrustRegion() times its initial
-       value, or at the iteration or time limit. */
+       value, or at the iteration or time limit (getTimeLimit(), checked before an iteration and again
+        after its solves: moves that would still be certified past the limit are dropped, and the last
+        accepted trajectory is returned). */
     class ScpSmoother : public Smoother
     {
       public:

@@ -479,6 +479,12 @@ namespace ompl_formation
                 bounds[c] = blocks[c].at(0);
             return bounds;
         };
+        // Each process reads its own clock; the processes decide together.
+        const auto overTime = [&]
+        {
+            const bool late = elapsed() > timeLimit_;
+            return exchange != nullptr ? exchange->any(late) : late;
+        };
         if (exchange != nullptr && !exchange->same(checksum(x)))
             throw std::runtime_error(
                 "ScpSmoother: the processes start from different trajectories (each "
@@ -518,8 +524,7 @@ namespace ompl_formation
         std::vector<Link> links;
         while (iteration < maxIterations_)
         {
-            const bool late = elapsed() > timeLimit_;  // each process's clock: decided together
-            if (exchange != nullptr ? exchange->any(late) : late)
+            if (overTime())
             {
                 status = "scp: time limit";
                 outcome = SmoothingOutcome::TimeLimit;
@@ -801,6 +806,16 @@ namespace ompl_formation
                         }
                     }
                 }
+            }
+
+            // Past the limit after the solves, the moves are dropped rather than certified (at scale the
+            // certification is as long as the solves): x, the last accepted trajectory, stands.
+            if (overTime())
+            {
+                status = "scp: time limit";
+                outcome = SmoothingOutcome::TimeLimit;
+                --iteration;
+                break;
             }
 
             // Keep the units' moves that lower their cost; then undo, until none is left, the moves of
