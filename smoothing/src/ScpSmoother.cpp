@@ -84,6 +84,13 @@ namespace ompl_formation
             double radius;
         };
 
+        /** The cost per unit of shortfall of an elastic row of a spacecraft whose cost is \a cost: its
+            fuel per 0.01 of margin (the same in its own rows and in a cluster's joint rows). */
+        double elasticPenalty(double cost)
+        {
+            return 100.0 * std::max(cost, 1e-6);
+        }
+
         /** The collision rows of pair \a pair in step \a k: the pair's control points \a a (of its
             first spacecraft) and \a b, and the separating direction \a eta from b to a. */
         struct CollisionRow
@@ -231,7 +238,7 @@ namespace ompl_formation
                 for (std::size_t s = 0; s < sc.size(); ++s)
                 {
                     h += programs[sc[s]]->pointTerms(row->k, -row->g[s], offsetOf(sc[s]), terms);
-                    penalty += 100.0 * std::max(costs[sc[s]], 1e-6);
+                    penalty += elasticPenalty(costs[sc[s]]);
                 }
                 if (row->margin < 0.0)
                 {
@@ -696,7 +703,7 @@ namespace ompl_formation
                 for (std::size_t s = 0; s < sc.size(); ++s)
                     if (programs[sc[s]])
                         programs[sc[s]]->addPointRow(row.k, row.g[s], share, shortfall,
-                                                     100.0 * std::max(costs[sc[s]], 1e-6));
+                                                     elasticPenalty(costs[sc[s]]));
             }
 
             // Solve each unit's program, propagate and steer its spacecraft's moves into y.
