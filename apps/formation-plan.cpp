@@ -394,7 +394,7 @@ int main(int argc, char **argv)
                                   {
                                       // Before the command line: MPI_Init may take its own arguments out.
                                       const auto exchange = apps::MpiSpacecraftExchange::join(argc, argv);
-                                      if (exchange == nullptr || exchange->size() == 1)
+                                      if (exchange == nullptr)  // join() makes none for a single process
                                           return plan(argc, argv, exchange);
                                       try
                                       {
