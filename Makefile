@@ -17,11 +17,14 @@ DEBIAN_PACKAGES := cmake g++ make pkg-config libompl-dev libeigen3-dev coinor-li
 # leave out (none by default). fast_unwind_on_malloc=0: full allocation stacks through
 # libraries without frame pointers (OMPL), so that a leak suppression can name the third-party function;
 # OpenMPI keeps its components loaded (disable_dlclose), so that their leaks have a library to match.
+# FORMATION_TEST_TIME_SCALE: the tests stretch the time limits they give planners and smoothers 10-fold
+# (tests/common/TestTimeScale.h), since the sanitized code is several times slower and converged results are checked.
 SANITIZE_DIR ?= build-sanitize
 SANITIZE_CXX ?= clang++-14
 SANITIZE_PACKAGES := clang-14 libclang-rt-14-dev
 SANITIZE_EXCLUDE ?=
-SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:fast_unwind_on_malloc=0 \
+SANITIZE_ENV := FORMATION_TEST_TIME_SCALE=10 \
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:fast_unwind_on_malloc=0 \
 	OMPI_MCA_mca_base_component_disable_dlclose=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
 	UBSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/ubsan.supp:print_stacktrace=1:halt_on_error=1

@@ -45,6 +45,9 @@ namespace
     {
         IpoptSmoother smoother(setup);
         configure(smoother);
+        IpoptSmoother::SolverOptions solver = smoother.getSolverOptions();
+        solver.timeLimit = ompl_formation::test::scaled(solver.timeLimit);  // converged results are checked
+        smoother.setSolverOptions(solver);
         return smoother.smooth(initial);
     }
 

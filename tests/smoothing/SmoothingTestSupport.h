@@ -2,6 +2,7 @@
 #define OMPL_FORMATION_TESTS_SMOOTHING_SMOOTHING_TEST_SUPPORT_
 
 // Helpers shared by the smoothing tests: scenario loading and initial paths.
+#include "../common/TestTimeScale.h"
 #include "ompl_formation/planners/ConnectorRRT.h"
 #include "ompl_formation/smoothing/Smoother.h"
 #include "ompl_formation/spaces/FormationSetup.h"
@@ -82,11 +83,12 @@ namespace smoothing_test
                     {{{Eigen::Vector3d::Constant(-3.0), up}}, {{Eigen::Vector3d::Constant(3.0), rolled}}});
     }
 
-    /** A path found by the project's ConnectorRRT within \a seconds (empty path if none). */
+    /** A path found by the project's ConnectorRRT within \a seconds (stretched by the test time scale;
+        empty path if none). */
     inline ompl::geometric::PathGeometric planned(ompl_formation::FormationSetup &setup, double seconds)
     {
         setup.setPlanner(std::make_shared<ompl_formation::ConnectorRRT>(setup.getSpaceInformation()));
-        if (setup.solve(seconds) != ompl::base::PlannerStatus::EXACT_SOLUTION)
+        if (setup.solve(ompl_formation::test::scaled(seconds)) != ompl::base::PlannerStatus::EXACT_SOLUTION)
             return ompl::geometric::PathGeometric(setup.getSpaceInformation());
         return setup.getSolutionPath();
     }
