@@ -16,6 +16,8 @@
 
 namespace ompl_formation
 {
+    class TimeParameterization;
+
     /** \brief From a verified plan of a formation to a verified trajectory: steps 3-4 of the seed's
         Find-Reconfiguration (section 2.2). smooth() time-parameterizes the path as the scenario says
         (TimeParameterization::configure(): its dynamics model, time step or total time, the cost's
@@ -23,7 +25,10 @@ namespace ompl_formation
         what passed the check.
 
         The rules when the optimizer's answer does not pass: a smoother falls back to its initial
-        trajectory (Smoother::smooth(), SmoothingResult::fallback says why). Without a smoother
+        trajectory (Smoother::smooth(), SmoothingResult::fallback says why); when that does not pass
+        either (the whole-path profile can cut a corner of the path into a constraint), to the plan
+        flown on its direct motions (TimeParameterization::computeOnPath(), certified whenever the path
+        is), and SmoothingResult::fallback says so. Without a smoother
         (PathSmoothing::none) the answer is the plan itself flown on its direct motions, at rest at
         every waypoint (TimeParameterization::computeOnPath()), checked by the TrajectoryVerifier like
         a smoothed trajectory at the smoothers' acceptance tolerance (Smoother::getAcceptanceTolerance(),
@@ -98,6 +103,9 @@ namespace ompl_formation
 
       private:
         void log(const std::string &line) const;
+        /** Replaces an unverified \a result by \a path flown on its direct motions when that passes. */
+        void fallBackToPlan(const ompl::geometric::PathGeometric &path,
+                            const TimeParameterization &parameterization, SmoothingResult &result) const;
 
         const FormationSetup &setup_;
         Options options_;

@@ -102,6 +102,8 @@ namespace ompl_formation
             log("smoothing with " + options_.smoother + " (" +
                 (options_.cost == CostType::L1 ? "L1" : "quadratic") + " cost)");
             result = smoother->smooth(initial);
+            if (!result.feasible)
+                fallBackToPlan(path, parameterization, result);
         }
         std::ostringstream done;
         done << options_.smoother << ": cost " << result.costBefore << " -> " << result.costAfter
@@ -113,6 +115,28 @@ namespace ompl_formation
             log("fallback: " + result.fallback);
         result_ = result;
         return result;
+    }
+
+    void PathSmoothing::fallBackToPlan(const ompl::geometric::PathGeometric &path,
+                                       const TimeParameterization &parameterization,
+                                       SmoothingResult &result) const
+    {
+        // Neither the smoother's answer nor its start passes; the plan flown on its direct motions
+        // (rest at every waypoint) is certified whenever the path is, so it is the answer then.
+        Trajectory plan = parameterization.computeOnPath(path);
+        TrajectoryVerification check = TrajectoryVerifier(setup_).verify(plan);
+        if (!check.ok(Smoother::defaultAcceptanceTolerance))
+            return;
+        std::ostringstream why;
+        why << (result.fallback.empty() ? "" : "; ") << "the plan on its direct motions (" << plan.numSteps()
+            << " steps of " << plan.timeStep() << " s) passes verification: returned it";
+        result.fallback += why.str();
+        result.costAfter = SmoothingCost::evaluate(plan, result.cost);
+        result.trajectory = std::move(plan);
+        result.verification = std::move(check);
+        result.minMarginFine = result.verification.minMarginFine;
+        result.maxDynamicsResidual = result.verification.maxDynamicsResidual;
+        result.feasible = true;
     }
 
     void PathSmoothing::summarize(JsonWriter &json) const

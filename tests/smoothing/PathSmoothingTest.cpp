@@ -142,3 +142,57 @@ TEST_CASE("PathSmoothing: auto is scp under zoh, ipopt under euler or with a dec
     CHECK(PathSmoothing(FormationSetup(smoothing_test::scenario("crossing_16")), options).getSmoother() ==
           "ipopt");
 }
+
+TEST_CASE(
+    "PathSmoothing: when neither the smoother's answer nor its start passes, the plan on its direct "
+    "motions is returned",
+    "[smoothing]")
+{
+    // sc1 rounds the resting sc2 on two legs 1.03 from it (R 1, safety margin 0.02: a true margin of
+    // 0.01 on the legs), turning at (-1.03, 1.03). The whole path's profile over 8 steps of 1 s cuts that
+    // corner: its motion passes about 0.17 inside the safe distance (certified and sampled alike). The plan
+    // flown on its direct motions, at rest at the corner, keeps the legs' margin.
+    const std::string yaml =
+        "name: corner\n"
+        "description: a corner around a resting spacecraft\n"
+        "seed_reference: none\n"
+        "workspace: {lower: [-10, -10, -10], upper: [10, 10, 10]}\n"
+        "collision_radius: 1\n"
+        "safety_margin: 0.02\n"
+        "inertia: [1, 1, 1]\n"
+        "spacecraft:\n"
+        "  - name: sc1\n"
+        "    start: {position: [-1.03, -5.2, 0], attitude: {axis: [0, 0, 1], angle_deg: 0}}\n"
+        "    goal: {position: [5.2, 1.03, 0], attitude: {axis: [0, 0, 1], angle_deg: 0}}\n"
+        "  - name: sc2\n"
+        "    start: {position: [0, 0, 0], attitude: {axis: [0, 0, 1], angle_deg: 0}}\n"
+        "    goal: {position: [0, 0, 0], attitude: {axis: [0, 0, 1], angle_deg: 0}}\n"
+        "smoother: {total_time: 8, time_step: 1.0}\n";
+    const FormationSetup setup(ScenarioLoader::parse(yaml, "corner.yaml"));
+    const Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
+    const auto path = smoothing_test::path(
+        setup, {{{Eigen::Vector3d(-1.03, 1.03, 0.0), identity}, {Eigen::Vector3d::Zero(), identity}}});
+    REQUIRE(setup.verifyPath(path).valid);
+    const TrajectoryVerification start = TrajectoryVerifier(setup).verify(parameterized(setup, path, false));
+    REQUIRE(start.minMarginCertified < -0.1);
+    REQUIRE(start.minMarginFine < -0.1);  // a true violation, not a loose bound
+
+    SmootherRegistry registry;
+    registry.add("unchanged", "hands back its input",
+                 [](const FormationSetup &s, bool)
+                 { return std::make_unique<smoothing_test::Unchanged>(s); });
+    PathSmoothing::Options options;
+    options.smoother = "unchanged";
+    PathSmoothing smoothing(setup, options, registry);
+    const SmoothingResult r = smoothing.smooth(path);
+    const Trajectory plan = parameterized(setup, path, true);
+    CHECK(r.feasible);
+    CHECK(r.trajectory.numSteps() == plan.numSteps());
+    CHECK(r.trajectory.numSteps() != parameterized(setup, path, false).numSteps());
+    CHECK(r.verification.minMarginCertified >= 0.0);
+    CHECK(r.verification.minMarginCertified <= 0.01 + 1e-12);  // a lower bound of the legs' 1.03 - 1.02
+    CHECK(r.costAfter == Approx(SmoothingCost::evaluate(plan, CostType::L1)));
+    CHECK_THAT(r.fallback, Contains("neither the optimized nor the initial trajectory passes") &&
+                               Contains("the plan on its direct motions"));
+    CHECK_THAT(summary(smoothing), Contains("\"trajectory_feasible\": true"));
+}
