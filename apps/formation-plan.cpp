@@ -68,7 +68,7 @@ namespace
         const std::string smootherHelp =
             smoothers +
             ": smooth the plan into a trajectory (formations; none writes the plan's own; auto: "
-            "scp under zoh above 8 spacecraft, else ipopt)";
+            "scp under zoh, ipopt under euler or with --decomposition)";
         auto add = visible.add_options();
         add("help,h", "print this help and exit");
         add("planner", po::value(&o.planner)->default_value(o.planner), plannerHelp.c_str());
