@@ -17,8 +17,8 @@ DEBIAN_PACKAGES := cmake g++ make pkg-config libompl-dev libeigen3-dev coinor-li
 # leave out (none by default). fast_unwind_on_malloc=0: full allocation stacks through
 # libraries without frame pointers (OMPL), so that a leak suppression can name the third-party function;
 # OpenMPI keeps its components loaded (disable_dlclose), so that their leaks have a library to match.
-# FORMATION_TEST_TIME_SCALE: the tests stretch the time limits they give planners and smoothers 10-fold
-# (tests/common/TestTimeScale.h), since the sanitized code is several times slower and converged results are checked.
+# FORMATION_TEST_TIME_SCALE: the tests that check converged results stretch the time limits they give planners
+# and smoothers 10-fold (tests/common/TestTimeScale.h), since the sanitized code is several times slower.
 SANITIZE_DIR ?= build-sanitize
 SANITIZE_CXX ?= clang++-14
 SANITIZE_PACKAGES := clang-14 libclang-rt-14-dev

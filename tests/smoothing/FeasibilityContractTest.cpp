@@ -82,7 +82,9 @@ TEST_CASE("Every formation scenario: smoothing keeps it feasible at 10x and neve
         REQUIRE(path.getStateCount() >= 2);
         IpoptSmoother ipopt(setup);
         IpoptSmoother::SolverOptions solver;
-        solver.timeLimit = ompl_formation::test::scaled(30.0);
+        // Not stretched by the test time scale: the contract holds at any limit, and longer limits only
+        // make a sanitized run longer.
+        solver.timeLimit = 30.0;
         ipopt.setSolverOptions(solver);
         const SmoothingResult r = ipopt.smooth(discretize(setup, path, CostType::L1));
         CHECK(r.verification.maxBoundaryError < 1e-9);
@@ -91,14 +93,14 @@ TEST_CASE("Every formation scenario: smoothing keeps it feasible at 10x and neve
 
         // The default smoother under zoh, the same contract and the same independent re-integration.
         ScpSmoother scp(setup);
-        scp.setTimeLimit(ompl_formation::test::scaled(30.0));
+        scp.setTimeLimit(30.0);
         const SmoothingResult c = scp.smooth(discretize(setup, path, CostType::L1));
         checkContract(c);
         checkFlown(setup, scenario, "contract_scp_" + name, c);
 
         FormationSetup euler(smoothing_test::scenario(name, Scenario::Dynamics::Euler));
         SlpSmoother slp(euler);
-        slp.setTimeLimit(ompl_formation::test::scaled(15.0));
+        slp.setTimeLimit(15.0);
         const SmoothingResult s = slp.smooth(discretize(euler, path, CostType::L1));
         CHECK(s.verification.maxBoundaryError < 1e-9);
         checkContract(s);
