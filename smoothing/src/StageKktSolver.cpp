@@ -10,6 +10,18 @@
 
 namespace ompl_formation
 {
+    namespace
+    {
+        /** \a triangular^{-1} \a rhs in place. Eigen's triangular solve takes the address of the first
+            coefficient, which an empty right-hand side (a stage without rows of that kind) does not have. */
+        template <typename Triangular, typename Rhs>
+        void solveInPlace(const Triangular &triangular, Rhs &rhs)
+        {
+            if (rhs.size() > 0)
+                triangular.solveInPlace(rhs);
+        }
+    }  // namespace
+
     void StageKktSolver::analyze(const std::vector<int> &stages, const Eigen::SparseMatrix<double> &P,
                                  const Eigen::SparseMatrix<double> &A, const Eigen::SparseMatrix<double> &G)
     {
@@ -170,7 +182,7 @@ namespace ompl_formation
                 return false;
             // S_k = delta I + R_k + V'V, V = Lm^{-1} N_k'.
             stage.V = stage.N.transpose();
-            stage.m.matrixL().solveInPlace(stage.V);
+            solveInPlace(stage.m.matrixL(), stage.V);
             stage.workS = stage.R;
             stage.workS.selfadjointView<Eigen::Lower>().rankUpdate(stage.V.transpose());
             stage.workS.diagonal().array() += delta;
@@ -182,9 +194,9 @@ namespace ompl_formation
             // R_{k+1} = C_k Sigma_k C_k' = U'U - Z'Z, U = Lm^{-1} C_k', Z = Ls^{-1} V'U.
             Stage &next = stages_[k + 1];
             stage.U = stage.C.transpose();
-            stage.m.matrixL().solveInPlace(stage.U);
+            solveInPlace(stage.m.matrixL(), stage.U);
             stage.Z.noalias() = stage.V.transpose() * stage.U;
-            stage.s.matrixL().solveInPlace(stage.Z);
+            solveInPlace(stage.s.matrixL(), stage.Z);
             next.R.setZero();
             next.R.selfadjointView<Eigen::Lower>().rankUpdate(stage.U.transpose());
             next.R.selfadjointView<Eigen::Lower>().rankUpdate(stage.Z.transpose(), -1.0);
@@ -199,11 +211,11 @@ namespace ompl_formation
         for (std::size_t i = 0; i < stage.rows.size(); ++i)
             stage.e[static_cast<Eigen::Index>(i)] = -rhsE[stage.rows[i]];
         stage.e.noalias() += stage.V.transpose() * stage.a;
-        stage.s.matrixL().solveInPlace(stage.e);
-        stage.s.matrixU().solveInPlace(stage.e);
+        solveInPlace(stage.s.matrixL(), stage.e);
+        solveInPlace(stage.s.matrixU(), stage.e);
         stage.x = stage.a;
         stage.x.noalias() -= stage.V * stage.e;
-        stage.m.matrixU().solveInPlace(stage.x);
+        solveInPlace(stage.m.matrixU(), stage.x);
     }
 
     void StageKktSolver::solve(const Eigen::VectorXd &rhs, Eigen::VectorXd &solution)
@@ -220,7 +232,7 @@ namespace ompl_formation
             Stage &stage = stages_[k];
             for (std::size_t i = 0; i < stage.variables.size(); ++i)
                 stage.a[static_cast<Eigen::Index>(i)] = rhs[stage.variables[i]];
-            stage.m.matrixL().solveInPlace(stage.a);
+            solveInPlace(stage.m.matrixL(), stage.a);
             if (k + 1 == count)
                 break;
             applyInverse(stage, rows);
@@ -238,7 +250,7 @@ namespace ompl_formation
                 for (std::size_t i = 0; i < stage.variables.size(); ++i)
                     stage.a[static_cast<Eigen::Index>(i)] = rhs[stage.variables[i]];
                 stage.a.noalias() -= stage.C.transpose() * stages_[k + 1].e;
-                stage.m.matrixL().solveInPlace(stage.a);
+                solveInPlace(stage.m.matrixL(), stage.a);
             }
             applyInverse(stage, rows);
             for (std::size_t i = 0; i < stage.variables.size(); ++i)
