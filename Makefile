@@ -6,7 +6,7 @@ OUT ?= out
 DEBIAN_PACKAGES := cmake g++ make pkg-config libompl-dev libeigen3-dev coinor-libipopt-dev \
 	libboost-dev libboost-program-options-dev libboost-serialization-dev \
 	libboost-filesystem-dev libboost-system-dev libode-dev catch2 libyaml-cpp-dev python3 python3-matplotlib \
-	python3-yaml libopenblas0-serial ompl-demos libglpk-dev \
+	python3-yaml libopenblas0-serial ompl-demos libglpk-dev libsuitesparse-dev \
 	openmpi-bin libopenmpi-dev sqlite3 libjs-three chromium nodejs \
 	r-base-core r-cran-shiny r-cran-dplyr r-cran-dbplyr r-cran-tidyr r-cran-ggplot2 r-cran-rsqlite
 

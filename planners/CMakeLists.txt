@@ -13,3 +13,8 @@ formation_add_module(planners
   src/RandomConnector.cpp
   src/SparseGramFactor.cpp)
 target_link_libraries(ompl_formation_planners PUBLIC ompl_formation::spaces)
+# CHOLMOD (SuiteSparse, Debian's libsuitesparse-dev) factorizes SparseGramFactor's base set.
+find_path(FORMATION_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(FORMATION_CHOLMOD_LIBRARY cholmod REQUIRED)
+target_include_directories(ompl_formation_planners PRIVATE ${FORMATION_CHOLMOD_INCLUDE_DIR})
+target_link_libraries(ompl_formation_planners PRIVATE ${FORMATION_CHOLMOD_LIBRARY})

@@ -5,10 +5,10 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 namespace ompl_formation
@@ -26,6 +26,9 @@ namespace ompl_formation
         against O(p^2) for a dense factor updated in place (GramCholesky): issue 19's crowd keeps
         800-1100 passive rows whose Gram matrix is sparse (a collision row touches two spacecraft).
         Beyond getChangeLimit() changes the base becomes the current set and is factorized again.
+        The base's factor is CHOLMOD's (SuiteSparse; supernodal, BLAS for its dense blocks, where the
+        fill warrants it): a crowd's Gram matrix has the fill of a three-dimensional mesh, whose
+        separators a column-by-column factorization handles an entry at a time.
 
         Every solution is checked by its residual through A (O(entries of A_P)); a Schur complement
         that lost accuracy (rows nearly dependent on the base) is replaced by a fresh factor of the
@@ -33,6 +36,11 @@ namespace ompl_formation
     class SparseGramFactor
     {
       public:
+        SparseGramFactor();
+        ~SparseGramFactor();
+        SparseGramFactor(const SparseGramFactor &) = delete;
+        SparseGramFactor &operator=(const SparseGramFactor &) = delete;
+
         /** \brief The rows of A, by rows (CSR) and by columns (CSC), in the caller's storage, which
             must outlive the factor's use of it (until the next reset()). */
         struct Rows
@@ -76,7 +84,8 @@ namespace ompl_formation
         /** \brief Fresh factorizations since reset(). */
         std::size_t factorizations() const { return factorizations_; }
 
-        /** \brief Entries of the base's sparse factor L. */
+        /** \brief Entries of the base's sparse factor L (for a supernodal factor, the stored
+            entries of its dense supernode blocks). */
         std::size_t factorEntries() const;
 
       private:
@@ -96,7 +105,9 @@ namespace ompl_formation
         /** \brief G(a, b) = a_a . a_b (+ regularization when a == b). */
         double gram(std::size_t a, std::size_t b);
         /** \brief y = L^-1 P y in place (base positions). */
-        void forward(Eigen::VectorXd &y) const;
+        void forward(Eigen::VectorXd &y);
+        /** \brief y = P^T L^-T y in place (base positions). */
+        void backward(Eigen::VectorXd &y);
         /** \brief Largest |G_PP z_P - rhs_P| on the passive rows. */
         double residual(const Eigen::VectorXd &rhs, const Eigen::VectorXd &z);
 
@@ -114,7 +125,9 @@ namespace ompl_formation
         /** \brief Each row's position among changes_ (or none). */
         std::vector<std::size_t> changeOf_;
         std::vector<Change> changes_;
-        Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> llt_;
+        /** \brief The base's factor P G_BB P^T = L L^T and CHOLMOD's workspace (in the source). */
+        struct Cholmod;
+        std::unique_ptr<Cholmod> cholmod_;
         /** \brief W (|B| x capacity, c columns used) and S = F - W^T W (c x c used). */
         Eigen::MatrixXd w_, s_;
         Eigen::PartialPivLU<Eigen::MatrixXd> lu_;

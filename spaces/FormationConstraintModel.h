@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include <cstdint>
 #include <vector>
 
 namespace ompl_formation
@@ -21,7 +22,14 @@ namespace ompl_formation
         what the query can add; every other constraint is always evaluated. A pair left out has
         margin >= ||r_i - r_j|| - D, and the grid leaves out only pairs far enough for the query's
         bound to hold (docs/constraints.md, "Screening"), so the answers are those of the full
-        evaluation in time about N plus the close pairs. */
+        evaluation in time about N plus the close pairs.
+
+        A connector step asks several screens about nearby states (nearConstraints() at the step's
+        start, smallestMargin() of the candidate and its corrections, motionConstraints() of the
+        motion): nearConstraints() keeps, per thread, the close pairs of its boxes grown by each
+        spacecraft's translation, and a later screen whose boxes all lie inside those covers takes
+        its pairs from that list (a pair closer than the query's reach has covers closer still)
+        instead of building a grid; a query outside them builds its own grid as before. */
     class FormationConstraintModel : public ConstraintModel
     {
       public:
@@ -90,6 +98,15 @@ namespace ompl_formation
         template <typename F>
         void forClosePairs(const std::vector<Eigen::AlignedBox3d> &boxes, double reach, F &&f) const;
 
+        /** \brief Calls \a f(k) for every screened constraint k of the pair (i, j), i < j. */
+        template <typename F>
+        void forPairConstraints(unsigned int i, unsigned int j, F &&f) const;
+
+        /** \brief Keeps (per thread) the screen of a connector step: the close pairs of the step's
+            boxes, each grown by its spacecraft's translation, within \a reach plus the largest
+            translation; later screens whose boxes lie inside use it instead of a grid. */
+        void keepScreen(double reach) const;
+
         FormationStateSpacePtr space_;
         std::vector<FormationConstraintPtr> constraints_;
         /** \brief Constraints without a finite screening distance. */
@@ -100,6 +117,8 @@ namespace ompl_formation
         std::vector<unsigned int> pairPartner_;
         /** \brief Largest screening distance (0 without screened constraints). */
         double maxScreeningDistance_{0.0};
+        /** \brief This model's number for the per-thread kept screen (copies share it: same pairs). */
+        std::uint64_t screenId_{0};
     };
 }  // namespace ompl_formation
 

@@ -1,5 +1,7 @@
 #include "ompl_formation/planners/SparseGramFactor.h"
 
+#include <cholmod.h>
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -16,6 +18,49 @@ namespace ompl_formation
             rows' fill, the Schur complement only loses it through cancellation. */
         constexpr double backwardTolerance = 1e-10;
     }  // namespace
+
+    /** CHOLMOD's state: its common block, the base's factor, and the dense workspaces that
+        cholmod_solve2 reuses from one triangular solve to the next. */
+    struct SparseGramFactor::Cholmod
+    {
+        cholmod_common common;
+        cholmod_factor *factor{nullptr};
+        cholmod_dense *first{nullptr}, *second{nullptr}, *y{nullptr}, *e{nullptr};
+
+        Cholmod()
+        {
+            cholmod_start(&common);
+            common.print = 0;     // a failed factorization is reported by the return value
+            common.final_ll = 1;  // L L^T also for a simplicial factor: W = L^-1 P C needs it
+        }
+        ~Cholmod()
+        {
+            cholmod_free_factor(&factor, &common);
+            for (cholmod_dense **d : {&first, &second, &y, &e})
+                cholmod_free_dense(d, &common);
+            cholmod_finish(&common);
+        }
+        Cholmod(const Cholmod &) = delete;
+        Cholmod &operator=(const Cholmod &) = delete;
+
+        /** v = B A v for two of CHOLMOD's systems A = \a one, B = \a two (CHOLMOD_P, CHOLMOD_L, ...). */
+        void apply(int one, int two, Eigen::VectorXd &v)
+        {
+            cholmod_dense b{};
+            b.nrow = b.d = b.nzmax = static_cast<std::size_t>(v.size());
+            b.ncol = 1;
+            b.x = v.data();
+            b.xtype = CHOLMOD_REAL;
+            b.dtype = CHOLMOD_DOUBLE;
+            cholmod_solve2(one, factor, &b, nullptr, &first, nullptr, &y, &e, &common);
+            cholmod_solve2(two, factor, first, nullptr, &second, nullptr, &y, &e, &common);
+            std::copy_n(static_cast<const double *>(second->x), v.size(), v.data());
+        }
+    };
+
+    SparseGramFactor::SparseGramFactor() : cholmod_(std::make_unique<Cholmod>()) {}
+
+    SparseGramFactor::~SparseGramFactor() = default;
 
     void SparseGramFactor::reset(const Rows &rows, double regularization)
     {
@@ -51,8 +96,10 @@ namespace ompl_formation
     {
         if (!valid_ || base_.empty())
             return 0;
-        const Eigen::SparseMatrix<double> l = llt_.matrixL();
-        return static_cast<std::size_t>(l.nonZeros());
+        const cholmod_factor *l = cholmod_->factor;
+        if (l->is_super)
+            return l->xsize;
+        return static_cast<std::size_t>(static_cast<const int *>(l->p)[l->n]);
     }
 
     bool SparseGramFactor::update(const std::vector<bool> &passive)
@@ -126,15 +173,35 @@ namespace ompl_formation
             }
         Eigen::SparseMatrix<double> g(nb, nb);
         g.setFromTriplets(triplets_.begin(), triplets_.end());
-        llt_.compute(g);
-        valid_ = llt_.info() == Eigen::Success;
+        // CHOLMOD's view of the lower triangle (compressed, sorted columns) as a symmetric matrix.
+        cholmod_sparse a{};
+        a.nrow = a.ncol = static_cast<std::size_t>(nb);
+        a.nzmax = static_cast<std::size_t>(g.nonZeros());
+        a.p = g.outerIndexPtr();
+        a.i = g.innerIndexPtr();
+        a.x = g.valuePtr();
+        a.stype = -1;
+        a.itype = CHOLMOD_INT;
+        a.xtype = CHOLMOD_REAL;
+        a.dtype = CHOLMOD_DOUBLE;
+        a.sorted = 1;
+        a.packed = 1;
+        Cholmod &c = *cholmod_;
+        cholmod_free_factor(&c.factor, &c.common);
+        c.factor = cholmod_analyze(&a, &c.common);
+        valid_ = c.factor != nullptr && cholmod_factorize(&a, c.factor, &c.common) != 0 &&
+                 c.common.status == CHOLMOD_OK && c.factor->minor == c.factor->n;
         return valid_;
     }
 
-    void SparseGramFactor::forward(Eigen::VectorXd &y) const
+    void SparseGramFactor::forward(Eigen::VectorXd &y)
     {
-        y = llt_.permutationP() * y;
-        llt_.matrixL().solveInPlace(y);
+        cholmod_->apply(CHOLMOD_P, CHOLMOD_L, y);
+    }
+
+    void SparseGramFactor::backward(Eigen::VectorXd &y)
+    {
+        cholmod_->apply(CHOLMOD_Lt, CHOLMOD_Pt, y);
     }
 
     void SparseGramFactor::addChange(std::size_t row, bool added)
@@ -277,8 +344,7 @@ namespace ompl_formation
         z.setZero(static_cast<Eigen::Index>(rowCount_));
         if (nb > 0)
         {
-            llt_.matrixU().solveInPlace(y_);
-            y_ = llt_.permutationPinv() * y_;
+            backward(y_);
             for (Eigen::Index i = 0; i < nb; ++i)
                 z[static_cast<Eigen::Index>(base_[static_cast<std::size_t>(i)])] = y_[i];
         }

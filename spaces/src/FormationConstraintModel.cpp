@@ -3,6 +3,7 @@
 #include "ompl_formation/spaces/SpatialGrid.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -32,14 +33,42 @@ namespace ompl_formation
         /** Up to this many spacecraft the screens take every pair instead of a grid. */
         constexpr unsigned int directPairLimit = 16;
 
-        /** Per-thread scratch of the screens. */
+        /** One screened constraint of a close pair. */
+        struct ClosePair
+        {
+            std::size_t k;
+            unsigned int i, j;
+        };
+
+        /** Per-thread scratch of the screens, and the last step's screen kept for the queries that
+            follow it: the screened constraints of the pairs whose \a cover boxes are closer than
+            \a reach (L-infinity gap), found by one grid, for the model numbered \a owner. */
         struct ScreenScratch
         {
             SpatialGrid grid;
             std::vector<Eigen::AlignedBox3d> boxes;
             std::vector<std::pair<unsigned int, unsigned int>> pairs;
             std::vector<double> translation, rotation;
+            std::uint64_t owner{0};
+            std::vector<Eigen::AlignedBox3d> cover;
+            double reach{0.0};
+            std::vector<ClosePair> kept;
         };
+
+        /** Numbers the models for the per-thread screens (0: none). */
+        std::atomic<std::uint64_t> modelCount{0};
+
+        /** Whether every box lies in the kept screen's cover box of its spacecraft. */
+        bool covered(const ScreenScratch &sc, std::uint64_t owner,
+                     const std::vector<Eigen::AlignedBox3d> &boxes)
+        {
+            if (sc.owner != owner || sc.cover.size() != boxes.size())
+                return false;
+            for (std::size_t i = 0; i < boxes.size(); ++i)
+                if (!sc.cover[i].contains(boxes[i]))
+                    return false;
+            return true;
+        }
 
         ScreenScratch &screenScratch()
         {
@@ -62,7 +91,7 @@ namespace ompl_formation
 
     FormationConstraintModel::FormationConstraintModel(FormationStateSpacePtr space,
                                                        std::vector<FormationConstraintPtr> constraints)
-        : space_(std::move(space)), constraints_(std::move(constraints))
+        : space_(std::move(space)), constraints_(std::move(constraints)), screenId_(++modelCount)
     {
         const unsigned int n = space_->getNumSpacecraft();
         std::vector<std::tuple<unsigned int, unsigned int, std::size_t>> screened;
@@ -107,14 +136,54 @@ namespace ompl_formation
             return;
         }
         ScreenScratch &scratch = screenScratch();
-        scratch.grid.closePairs(boxes, gridReach(reach), scratch.pairs);
-        for (const auto &[i, j] : scratch.pairs)
+        const double r = gridReach(reach);
+        if (reach <= scratch.reach && covered(scratch, screenId_, boxes))
         {
-            const auto first = pairPartner_.begin() + static_cast<std::ptrdiff_t>(pairStart_[i]);
-            const auto last = pairPartner_.begin() + static_cast<std::ptrdiff_t>(pairStart_[i + 1]);
-            for (auto it = std::lower_bound(first, last, j); it != last && *it == j; ++it)
-                f(pairConstraint_[static_cast<std::size_t>(it - pairPartner_.begin())], i, j);
+            // Boxes inside the kept screen's covers: a pair closer than reach has covers closer
+            // still, so it is among the kept ones; the grid's own test picks it out.
+            for (const ClosePair &p : scratch.kept)
+            {
+                const Eigen::AlignedBox3d &a = boxes[p.i], &b = boxes[p.j];
+                if (((a.min() - b.max()).array() < r).all() && ((b.min() - a.max()).array() < r).all())
+                    f(p.k, p.i, p.j);
+            }
+            return;
         }
+        scratch.grid.closePairs(boxes, r, scratch.pairs);
+        for (const auto &[i, j] : scratch.pairs)
+            forPairConstraints(i, j, [&](std::size_t k) { f(k, i, j); });
+    }
+
+    template <typename F>
+    void FormationConstraintModel::forPairConstraints(unsigned int i, unsigned int j, F &&f) const
+    {
+        const auto first = pairPartner_.begin() + static_cast<std::ptrdiff_t>(pairStart_[i]);
+        const auto last = pairPartner_.begin() + static_cast<std::ptrdiff_t>(pairStart_[i + 1]);
+        for (auto it = std::lower_bound(first, last, j); it != last && *it == j; ++it)
+            f(pairConstraint_[static_cast<std::size_t>(it - pairPartner_.begin())]);
+    }
+
+    void FormationConstraintModel::keepScreen(double reach) const
+    {
+        // Called with the step's boxes in the scratch: each grown by its own translation, so that
+        // the states and motions of this step, its corrections and most of the next step's box
+        // stay inside; the reach grown by the largest translation, for smallestMargin().
+        ScreenScratch &sc = screenScratch();
+        const unsigned int n = space_->getNumSpacecraft();
+        double grow = 0.0;
+        sc.cover.resize(n);
+        for (unsigned int i = 0; i < n; ++i)
+        {
+            sc.cover[i] = Eigen::AlignedBox3d(sc.boxes[i].min().array() - sc.translation[i],
+                                              sc.boxes[i].max().array() + sc.translation[i]);
+            grow = std::max(grow, sc.translation[i]);
+        }
+        sc.owner = screenId_;
+        sc.reach = reach + grow;
+        sc.kept.clear();
+        sc.grid.closePairs(sc.cover, gridReach(sc.reach), sc.pairs);
+        for (const auto &[i, j] : sc.pairs)
+            forPairConstraints(i, j, [&](std::size_t k) { sc.kept.push_back({k, i, j}); });
     }
 
     void FormationConstraintModel::nearConstraints(const ob::State *state,
@@ -146,6 +215,9 @@ namespace ompl_formation
         // Spacecraft i moves by at most translation[i] within the box, so a pair whose grown boxes
         // are D + reach apart keeps margin >= d - D >= translation[i] + translation[j] + reach.
         pointBoxes(s, &sc.translation, sc.boxes);
+        if (!pairConstraint_.empty() && n > directPairLimit &&
+            !(maxScreeningDistance_ + reach <= sc.reach && covered(sc, screenId_, sc.boxes)))
+            keepScreen(maxScreeningDistance_ + reach);
         forClosePairs(sc.boxes, maxScreeningDistance_ + reach, consider);
         std::sort(out.begin(), out.end(),
                   [](const NearConstraint &a, const NearConstraint &b) { return a.index < b.index; });
@@ -245,6 +317,18 @@ namespace ompl_formation
             for (const auto &b : sc.boxes)
                 all.extend(b);
             const double extent = all.sizes().maxCoeff();
+            // Inside the kept screen's covers, a pair it does not hold is at least its reach apart:
+            // margin >= reach - D, and the answer is exact once below that.
+            if (space_->getNumSpacecraft() > directPairLimit && covered(sc, screenId_, sc.boxes))
+            {
+                forClosePairs(sc.boxes, sc.reach, consider);
+                if (best <= sc.reach - maxScreeningDistance_)
+                {
+                    if (which != nullptr)
+                        *which = arg;
+                    return best;
+                }
+            }
             // A pair left out by a grid of reach D + r has margin >= d - D >= r: the smallest margin
             // is exact once it is below r. Without other constraints, r doubles until it is, or
             // until the reach spans every spacecraft (then every pair was evaluated).

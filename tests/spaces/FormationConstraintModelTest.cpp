@@ -224,3 +224,69 @@ TEST_CASE("only constraints with a finite screening distance are screened by pai
     for (const std::size_t k : model.getUnscreened())
         CHECK(std::isinf(model.getConstraint(k).screeningDistance()));
 }
+
+TEST_CASE(
+    "screens that reuse a step's kept pairs answer as the full evaluation, inside and outside "
+    "its covers",
+    "[screening]")
+{
+    // A connector step's pattern on a crowd of 40 spacecraft: nearConstraints() at x keeps the close
+    // pairs of its boxes grown by each translation; smallestMargin() and motionConstraints() at
+    // states within the box (kept pairs), within twice the box (still inside) and far outside (their
+    // own grid) must all give the full evaluation's answers, and the next nearConstraints() too.
+    ompl::RNG rng(5);
+    const unsigned int n = 40;
+    const auto s = space(n);
+    const FormationConstraintModel model = mixedModel(s);
+    const ConstraintModel &base = model;
+    ob::ScopedState<> x(s), y(s);
+    std::vector<NearConstraint> screened, full;
+    std::vector<std::size_t> kept, fullKept;
+    const double step = 0.4;
+    const Eigen::VectorXd box = stepBox(n, step, 0.15);
+    for (unsigned int i = 0; i < n; ++i)
+    {
+        s->setPosition(
+            x.get(), i,
+            Eigen::Vector3d(rng.uniformReal(-6, 6), rng.uniformReal(-6, 6), rng.uniformReal(-6, 6)));
+        s->setAttitude(x.get(), i, Eigen::Quaterniond::Identity());
+    }
+    for (int trial = 0; trial < 30; ++trial)
+    {
+        INFO("trial " << trial);
+        model.nearConstraints(x.get(), box, 1e-6, ConstraintLimit::Safe, screened);
+        base.ConstraintModel::nearConstraints(x.get(), box, 1e-6, ConstraintLimit::Safe, full);
+        REQUIRE(indices(screened) == indices(full));
+        // Moves of up to 0.5, 1 and 8 step boxes per coordinate (the last leaves every cover).
+        const double move = step * (trial % 3 == 0 ? 0.5 : trial % 3 == 1 ? 1.0 : 8.0);
+        for (unsigned int i = 0; i < n; ++i)
+        {
+            s->setPosition(y.get(), i,
+                           s->getPosition(x.get(), i) + Eigen::Vector3d(rng.uniformReal(-move, move),
+                                                                        rng.uniformReal(-move, move),
+                                                                        rng.uniformReal(-move, move)));
+            double q[4];
+            rng.quaternion(q);
+            s->setAttitude(y.get(), i, Eigen::Quaterniond(q[3], q[0], q[1], q[2]));
+        }
+        for (const auto limit : {ConstraintLimit::Safe, ConstraintLimit::True})
+        {
+            std::size_t which = 0, fullWhich = 0;
+            CHECK(model.smallestMargin(y.get(), limit, &which) ==
+                  base.ConstraintModel::smallestMargin(y.get(), limit, &fullWhich));
+            CHECK(which == fullWhich);
+        }
+        // The motion screen: the same constraints as a fresh model's own grid (the exact smallest
+        // distance of the straight lines decides in both).
+        for (const double reach : {1e-6, 0.3})
+        {
+            model.motionConstraints(x.get(), y.get(), reach, ConstraintLimit::True, kept);
+            const FormationConstraintModel fresh = mixedModel(s);
+            fresh.motionConstraints(x.get(), y.get(), reach, ConstraintLimit::True, fullKept);
+            CHECK(kept == fullKept);
+        }
+        // The next step starts at y for the small moves (inside the covers), stays at x otherwise.
+        if (trial % 3 != 2)
+            s->copyState(x.get(), y.get());
+    }
+}
