@@ -81,6 +81,10 @@ namespace ompl_formation
         /** \brief Changes held in the Schur complement. */
         std::size_t changeCount() const { return changes_.size(); }
 
+        /** \brief Whether the base's factor is supernodal (CHOLMOD's choice, by the fill per entry of
+            G_BB; false before the first factorization). */
+        bool supernodal() const;
+
         /** \brief Fresh factorizations since reset(). */
         std::size_t factorizations() const { return factorizations_; }
 

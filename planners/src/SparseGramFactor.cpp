@@ -1,6 +1,7 @@
 #include "ompl_formation/planners/SparseGramFactor.h"
 
 #include <cholmod.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cassert>
@@ -17,6 +18,22 @@ namespace ompl_formation
             norms) a solve may have; a backward-stable factorization stays near 1e-16 times the
             rows' fill, the Schur complement only loses it through cancellation. */
         constexpr double backwardTolerance = 1e-10;
+
+        /** Serial OpenMP while alive: CHOLMOD opens a team of 4 threads for each large supernode's
+            copy loops, whose start and wake-ups cost more than these loops (a 2-core machine spent
+            a fifth of a 1000-spacecraft plan in them). The process's previous setting comes back
+            (the project runs no other OpenMP code). */
+        class SerialOpenMp
+        {
+          public:
+            SerialOpenMp() : levels_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
+            ~SerialOpenMp() { omp_set_max_active_levels(levels_); }
+            SerialOpenMp(const SerialOpenMp &) = delete;
+            SerialOpenMp &operator=(const SerialOpenMp &) = delete;
+
+          private:
+            int levels_;
+        };
     }  // namespace
 
     /** CHOLMOD's state: its common block, the base's factor, and the dense workspaces that
@@ -52,6 +69,7 @@ namespace ompl_formation
             b.x = v.data();
             b.xtype = CHOLMOD_REAL;
             b.dtype = CHOLMOD_DOUBLE;
+            const SerialOpenMp serial;
             cholmod_solve2(one, factor, &b, nullptr, &first, nullptr, &y, &e, &common);
             cholmod_solve2(two, factor, first, nullptr, &second, nullptr, &y, &e, &common);
             std::copy_n(static_cast<const double *>(second->x), v.size(), v.data());
@@ -100,6 +118,11 @@ namespace ompl_formation
         if (l->is_super)
             return l->xsize;
         return static_cast<std::size_t>(static_cast<const int *>(l->p)[l->n]);
+    }
+
+    bool SparseGramFactor::supernodal() const
+    {
+        return valid_ && cholmod_->factor != nullptr && cholmod_->factor->is_super != 0;
     }
 
     bool SparseGramFactor::update(const std::vector<bool> &passive)
@@ -187,6 +210,7 @@ namespace ompl_formation
         a.sorted = 1;
         a.packed = 1;
         Cholmod &c = *cholmod_;
+        const SerialOpenMp serial;
         cholmod_free_factor(&c.factor, &c.common);
         c.factor = cholmod_analyze(&a, &c.common);
         valid_ = c.factor != nullptr && cholmod_factorize(&a, c.factor, &c.common) != 0 &&

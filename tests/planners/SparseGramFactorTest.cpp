@@ -207,3 +207,56 @@ TEST_CASE("bad input names what was expected", "[sparse_gram]")
     CHECK_THROWS_AS(factor.reset(rows.view(), 0.0), std::invalid_argument);
     CHECK_THROWS_AS(factor.setChangeLimit(0), std::invalid_argument);
 }
+
+TEST_CASE("a crowd's lattice of contacts, factorized supernodal, solves as dense factorizations",
+          "[sparse_gram]")
+{
+    // 6 x 6 x 6 spacecraft on a lattice, a collision-like row between each and its 3 forward
+    // neighbours (540 rows on 648 coordinates): the fill of a three-dimensional mesh, for which
+    // CHOLMOD chooses its supernodal factor. The whole set, then a walk of changes with the
+    // default limit, against dense Cholesky solves.
+    const int side = 6, spacecraft = side * side * side;
+    std::vector<std::pair<int, int>> contacts;
+    for (int x = 0; x < side; ++x)
+        for (int y = 0; y < side; ++y)
+            for (int z = 0; z < side; ++z)
+            {
+                const int i = (x * side + y) * side + z;
+                if (x + 1 < side)
+                    contacts.emplace_back(i, i + side * side);
+                if (y + 1 < side)
+                    contacts.emplace_back(i, i + side);
+                if (z + 1 < side)
+                    contacts.emplace_back(i, i + 1);
+            }
+    std::srand(23);
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(contacts.size()), 3 * spacecraft);
+    for (std::size_t k = 0; k < contacts.size(); ++k)
+    {
+        const Eigen::Vector3d u = Eigen::Vector3d::Random().normalized();
+        a.block<1, 3>(static_cast<Eigen::Index>(k), 3 * contacts[k].first) = u.transpose();
+        a.block<1, 3>(static_cast<Eigen::Index>(k), 3 * contacts[k].second) = -u.transpose();
+    }
+    const SparseRows rows(a);
+    const std::size_t m = contacts.size();
+    const double eps = 1e-6;
+    SparseGramFactor factor;
+    factor.reset(rows.view(), eps);
+    std::vector<bool> passive(m, true);
+    const Eigen::VectorXd rhs = Eigen::VectorXd::Random(static_cast<Eigen::Index>(m));
+    Eigen::VectorXd z;
+    REQUIRE(factor.update(passive));
+    CHECK(factor.supernodal());
+    for (int round = 0; round < 12; ++round)
+    {
+        REQUIRE(factor.solve(rhs, z));
+        const Eigen::VectorXd expected = denseSolve(rows.dense, eps, passive, rhs);
+        CHECK((z - expected).lpNorm<Eigen::Infinity>() <= 1e-8 * (1.0 + expected.lpNorm<Eigen::Infinity>()));
+        for (int f = 0; f < 9; ++f)
+        {
+            const std::size_t k = static_cast<std::size_t>(std::rand()) % m;
+            passive[k] = !passive[k];
+        }
+        REQUIRE(factor.update(passive));
+    }
+}
