@@ -19,6 +19,6 @@ find_library(FORMATION_CHOLMOD_LIBRARY cholmod REQUIRED)
 target_include_directories(ompl_formation_planners PRIVATE ${FORMATION_CHOLMOD_INCLUDE_DIR})
 target_link_libraries(ompl_formation_planners PRIVATE ${FORMATION_CHOLMOD_LIBRARY})
 # CHOLMOD's OpenMP loops (4 threads per large supernode) cost more than they save on its small
-# factors; SparseGramFactor turns them off around its calls (omp.h).
-find_package(OpenMP REQUIRED COMPONENTS CXX)
-target_link_libraries(ompl_formation_planners PRIVATE OpenMP::OpenMP_CXX)
+# factors; SparseGramFactor turns them off around its calls, through the OpenMP runtime CHOLMOD
+# loads (dlsym: no OpenMP flags, so clang's sanitizer build needs no libomp).
+target_link_libraries(ompl_formation_planners PRIVATE ${CMAKE_DL_LIBS})

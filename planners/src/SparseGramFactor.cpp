@@ -1,7 +1,7 @@
 #include "ompl_formation/planners/SparseGramFactor.h"
 
 #include <cholmod.h>
-#include <omp.h>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <cassert>
@@ -22,17 +22,41 @@ namespace ompl_formation
         /** Serial OpenMP while alive: CHOLMOD opens a team of 4 threads for each large supernode's
             copy loops, whose start and wake-ups cost more than these loops (a 2-core machine spent
             a fifth of a 1000-spacecraft plan in them). The process's previous setting comes back
-            (the project runs no other OpenMP code). */
+            (the project runs no other OpenMP code). The runtime is the one CHOLMOD loaded, found
+            by name; without one (CHOLMOD built serial) there is nothing to turn off. */
         class SerialOpenMp
         {
           public:
-            SerialOpenMp() : levels_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
-            ~SerialOpenMp() { omp_set_max_active_levels(levels_); }
+            SerialOpenMp()
+            {
+                if (runtime().get != nullptr && runtime().set != nullptr)
+                {
+                    levels_ = runtime().get();
+                    runtime().set(0);
+                }
+            }
+            ~SerialOpenMp()
+            {
+                if (levels_ >= 0)
+                    runtime().set(levels_);
+            }
             SerialOpenMp(const SerialOpenMp &) = delete;
             SerialOpenMp &operator=(const SerialOpenMp &) = delete;
 
           private:
-            int levels_;
+            struct Runtime
+            {
+                int (*get)();
+                void (*set)(int);
+            };
+            static const Runtime &runtime()
+            {
+                static const Runtime r{
+                    reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_max_active_levels")),
+                    reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"))};
+                return r;
+            }
+            int levels_{-1};
         };
     }  // namespace
 
