@@ -3,8 +3,11 @@
 #include "Utf8.h"
 #include "ompl_formation/common/InputFile.h"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <cmath>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -12,6 +15,32 @@ namespace ompl_formation
 {
     namespace
     {
+        /** Steps over a document's parser events, keeping where the last document started. */
+        class DocumentStart : public YAML::EventHandler
+        {
+          public:
+            YAML::Mark mark;
+
+            void OnDocumentStart(const YAML::Mark &at) override { mark = at; }
+            void OnDocumentEnd() override {}
+            void OnNull(const YAML::Mark &, YAML::anchor_t) override {}
+            void OnAlias(const YAML::Mark &, YAML::anchor_t) override {}
+            void OnScalar(const YAML::Mark &, const std::string &, YAML::anchor_t,
+                          const std::string &) override
+            {
+            }
+            void OnSequenceStart(const YAML::Mark &, const std::string &, YAML::anchor_t,
+                                 YAML::EmitterStyle::value) override
+            {
+            }
+            void OnSequenceEnd() override {}
+            void OnMapStart(const YAML::Mark &, const std::string &, YAML::anchor_t,
+                            YAML::EmitterStyle::value) override
+            {
+            }
+            void OnMapEnd() override {}
+        };
+
         /** Fails on a non-scalar or repeated key anywhere below \a root; visits at most \a budget nodes
             (an alias is visited again each time it is used, so the budget bounds alias expansion). */
         void checkKeys(const YAML::Node &root, const std::string &origin, std::size_t budget)
@@ -51,23 +80,31 @@ namespace ompl_formation
 
     YAML::Node YamlReader::parse(const std::string &text, const std::string &origin)
     {
-        std::vector<YAML::Node> documents;
+        YAML::Node document;
+        std::optional<YAML::Mark> second;
         try
         {
-            documents = YAML::LoadAll(text);
+            document = YAML::Load(text);
+            // At most two documents are stepped over, not all loaded: on some malformed input (",\x01\x02")
+            // yaml-cpp 0.7's parser yields empty documents without end, and YAML::LoadAll grows until
+            // memory runs out.
+            std::istringstream in(text);
+            YAML::Parser parser(in);
+            DocumentStart start;
+            if (parser.HandleNextDocument(start) && parser.HandleNextDocument(start))
+                second = start.mark;
         }
         catch (const YAML::ParserException &e)
         {
             throw ScenarioError(origin, e.mark.line + 1, "", "malformed YAML: " + e.msg);
         }
-        if (documents.empty())
+        if (second)
+            throw ScenarioError(origin, second->line + 1, "",
+                                "expected one YAML document, got more (a second one starts here)");
+        if (!document)
             return YAML::Node();
-        if (documents.size() > 1)
-            throw ScenarioError(origin, documents[1].Mark().line + 1, "",
-                                "expected one YAML document, got " + std::to_string(documents.size()) +
-                                    " (a second one starts here)");
-        checkKeys(documents.front(), origin, text.size() + 16);
-        return documents.front();
+        checkKeys(document, origin, text.size() + 16);
+        return document;
     }
 
     YAML::Node YamlReader::load(const std::string &path)

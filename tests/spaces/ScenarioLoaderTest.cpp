@@ -209,7 +209,16 @@ TEST_CASE("a key given twice is an error naming both lines", "[scenario][hostile
 TEST_CASE("a second YAML document is an error, not ignored", "[scenario][hostile]")
 {
     CHECK_THAT(errorOf(valid + "---\nname: other\n"),
-               Catch::Matchers::Contains("expected one YAML document, got 2"));
+               Catch::Matchers::Contains("expected one YAML document, got more"));
+}
+
+TEST_CASE("input on which yaml-cpp yields documents without end is an error, not an out-of-memory",
+          "[scenario][hostile]")
+{
+    // Found by fuzz_run_scenario under make sanitize (tests/fuzz/corpus/scenario/endless_documents.yaml):
+    // YAML::LoadAll grew past 2 GB on these three bytes.
+    CHECK_THAT(errorOf(std::string(",\x01\x02")),
+               Catch::Matchers::Contains("expected one YAML document, got more"));
 }
 
 TEST_CASE("a non-scalar key is an error, not a crash", "[scenario][hostile]")
