@@ -150,8 +150,12 @@ namespace ompl_formation
             return;
         }
         scratch.grid.closePairs(boxes, r, scratch.pairs);
-        for (const auto &[i, j] : scratch.pairs)
+        for (const auto &pair : scratch.pairs)
+        {
+            // Named copies: a lambda may not capture structured bindings in C++17 (clang refuses).
+            const unsigned int i = pair.first, j = pair.second;
             forPairConstraints(i, j, [&](std::size_t k) { f(k, i, j); });
+        }
     }
 
     template <typename F>
@@ -182,8 +186,11 @@ namespace ompl_formation
         sc.reach = reach + grow;
         sc.kept.clear();
         sc.grid.closePairs(sc.cover, gridReach(sc.reach), sc.pairs);
-        for (const auto &[i, j] : sc.pairs)
+        for (const auto &pair : sc.pairs)
+        {
+            const unsigned int i = pair.first, j = pair.second;
             forPairConstraints(i, j, [&](std::size_t k) { sc.kept.push_back({k, i, j}); });
+        }
     }
 
     void FormationConstraintModel::nearConstraints(const ob::State *state,
