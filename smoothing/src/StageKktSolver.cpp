@@ -20,6 +20,22 @@ namespace ompl_formation
             if (rhs.size() > 0)
                 triangular.solveInPlace(rhs);
         }
+
+        /** \a target += \a alpha \a lhs \a rhs; nothing when a factor is empty (for the same reason). */
+        template <typename Target, typename Lhs, typename Rhs>
+        void addProduct(Target &target, const Lhs &lhs, const Rhs &rhs, double alpha)
+        {
+            if (lhs.size() > 0 && rhs.size() > 0)
+                target.noalias() += alpha * (lhs * rhs);
+        }
+
+        /** The lower triangle of \a target += \a alpha \a u \a u'; nothing for an empty \a u. */
+        template <typename U>
+        void rankUpdate(Eigen::MatrixXd &target, const U &u, double alpha = 1.0)
+        {
+            if (u.size() > 0)
+                target.selfadjointView<Eigen::Lower>().rankUpdate(u, alpha);
+        }
     }  // namespace
 
     void StageKktSolver::analyze(const std::vector<int> &stages, const Eigen::SparseMatrix<double> &P,
@@ -184,7 +200,7 @@ namespace ompl_formation
             stage.V = stage.N.transpose();
             solveInPlace(stage.m.matrixL(), stage.V);
             stage.workS = stage.R;
-            stage.workS.selfadjointView<Eigen::Lower>().rankUpdate(stage.V.transpose());
+            rankUpdate(stage.workS, stage.V.transpose());
             stage.workS.diagonal().array() += delta;
             stage.s.compute(stage.workS);
             if (!positive(stage.s))
@@ -195,11 +211,12 @@ namespace ompl_formation
             Stage &next = stages_[k + 1];
             stage.U = stage.C.transpose();
             solveInPlace(stage.m.matrixL(), stage.U);
-            stage.Z.noalias() = stage.V.transpose() * stage.U;
+            stage.Z.setZero(stage.V.cols(), stage.U.cols());
+            addProduct(stage.Z, stage.V.transpose(), stage.U, 1.0);
             solveInPlace(stage.s.matrixL(), stage.Z);
             next.R.setZero();
-            next.R.selfadjointView<Eigen::Lower>().rankUpdate(stage.U.transpose());
-            next.R.selfadjointView<Eigen::Lower>().rankUpdate(stage.Z.transpose(), -1.0);
+            rankUpdate(next.R, stage.U.transpose());
+            rankUpdate(next.R, stage.Z.transpose(), -1.0);
         }
         return true;
     }
@@ -210,11 +227,11 @@ namespace ompl_formation
         // x = Lm^{-T} (Lm^{-1} a - V e).
         for (std::size_t i = 0; i < stage.rows.size(); ++i)
             stage.e[static_cast<Eigen::Index>(i)] = -rhsE[stage.rows[i]];
-        stage.e.noalias() += stage.V.transpose() * stage.a;
+        addProduct(stage.e, stage.V.transpose(), stage.a, 1.0);
         solveInPlace(stage.s.matrixL(), stage.e);
         solveInPlace(stage.s.matrixU(), stage.e);
         stage.x = stage.a;
-        stage.x.noalias() -= stage.V * stage.e;
+        addProduct(stage.x, stage.V, stage.e, -1.0);
         solveInPlace(stage.m.matrixU(), stage.x);
     }
 
@@ -237,7 +254,8 @@ namespace ompl_formation
                 break;
             applyInverse(stage, rows);
             Stage &next = stages_[k + 1];
-            stage.beta.noalias() = stage.C * stage.x;  // the next stage's rows
+            stage.beta.setZero(stage.C.rows());  // the next stage's rows
+            addProduct(stage.beta, stage.C, stage.x, 1.0);
             for (std::size_t i = 0; i < next.rows.size(); ++i)
                 rows[next.rows[i]] -= stage.beta[static_cast<Eigen::Index>(i)];
         }
@@ -249,7 +267,7 @@ namespace ompl_formation
             {
                 for (std::size_t i = 0; i < stage.variables.size(); ++i)
                     stage.a[static_cast<Eigen::Index>(i)] = rhs[stage.variables[i]];
-                stage.a.noalias() -= stage.C.transpose() * stages_[k + 1].e;
+                addProduct(stage.a, stage.C.transpose(), stages_[k + 1].e, -1.0);
                 solveInPlace(stage.m.matrixL(), stage.a);
             }
             applyInverse(stage, rows);
