@@ -63,16 +63,11 @@ namespace ompl_formation
         if (onPath)
         {
             const auto start = std::chrono::steady_clock::now();
-            TrajectoryVerifier verifier(setup_);
-            result.trajectory = initial;
             result.cost = options_.cost;
-            result.costBefore = result.costAfter = SmoothingCost::evaluate(initial, options_.cost);
+            result.costBefore = SmoothingCost::evaluate(initial, options_.cost);
             result.costLowerBound = SmoothingCost::lowerBound(initial, options_.cost);
-            result.verification = verifier.verify(initial);
-            result.initialVerification = result.verification;
-            result.feasible = result.verification.ok(Smoother::defaultAcceptanceTolerance);
-            result.minMarginFine = result.verification.minMarginFine;
-            result.maxDynamicsResidual = result.verification.maxDynamicsResidual;
+            result.initialVerification = TrajectoryVerifier(setup_).verify(initial);
+            returnTrajectory(initial, result.initialVerification, result);
             result.status = none;
             result.outcome = SmoothingOutcome::NotRun;
             result.smoothingTimeS =
@@ -131,12 +126,18 @@ namespace ompl_formation
         why << (result.fallback.empty() ? "" : "; ") << "the plan on its direct motions (" << plan.numSteps()
             << " steps of " << plan.timeStep() << " s) passes verification: returned it";
         result.fallback += why.str();
-        result.costAfter = SmoothingCost::evaluate(plan, result.cost);
-        result.trajectory = std::move(plan);
+        returnTrajectory(std::move(plan), std::move(check), result);
+    }
+
+    void PathSmoothing::returnTrajectory(Trajectory trajectory, TrajectoryVerification check,
+                                         SmoothingResult &result)
+    {
+        result.costAfter = SmoothingCost::evaluate(trajectory, result.cost);
+        result.trajectory = std::move(trajectory);
         result.verification = std::move(check);
         result.minMarginFine = result.verification.minMarginFine;
         result.maxDynamicsResidual = result.verification.maxDynamicsResidual;
-        result.feasible = true;
+        result.feasible = result.verification.ok(Smoother::defaultAcceptanceTolerance);
     }
 
     void PathSmoothing::summarize(JsonWriter &json) const
