@@ -3,6 +3,7 @@
 #include "Utf8.h"
 
 #include <cassert>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -14,17 +15,12 @@ namespace ompl_formation
     {
         if (!std::isfinite(v))
             return "null";
+        // std::to_chars without a format is the shortest text that reads back exactly (C++17,
+        // [charconv.to.chars]); a third of a large run's CPU went into printf and strtod before.
         char buffer[32];
-        // A double within half an ulp of a decimal of at most 15 digits prints as that decimal with
-        // %.15g (trailing zeros stripped), so starting at 15 finds the shortest form as starting at
-        // 1 would, in at most three tries.
-        for (int precision = 15; precision <= 17; ++precision)
-        {
-            std::snprintf(buffer, sizeof buffer, "%.*g", precision, v);
-            if (std::strtod(buffer, nullptr) == v)
-                break;
-        }
-        return buffer;
+        const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, v);
+        assert(error == std::errc());
+        return std::string(buffer, end);
     }
 
     std::string JsonWriter::quoted(const std::string &s)

@@ -4,6 +4,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <sstream>
 
 using ompl_formation::JsonWriter;
@@ -36,6 +39,27 @@ TEST_CASE("numbers round-trip and non-finite ones become null", "[json]")
     CHECK(std::stod(JsonWriter::number(1.0 / 3.0)) == 1.0 / 3.0);
     CHECK(JsonWriter::number(std::nan("")) == "null");
     CHECK(JsonWriter::number(INFINITY) == "null");
+}
+
+TEST_CASE("numbers take the fewest digits that read back exactly", "[json]")
+{
+    CHECK(JsonWriter::number(0.30000000000000004) == "0.30000000000000004");  // 0.1 + 0.2: 17 digits
+    CHECK(JsonWriter::number(1.0 / 3.0) == "0.3333333333333333");             // 16 digits suffice
+    CHECK(JsonWriter::number(123456.0) == "123456");
+    CHECK(JsonWriter::number(-2.5e-9) == "-2.5e-09");
+    CHECK(JsonWriter::number(1e6) == "1e+06");  // shorter than 1000000, still a JSON number
+    // Doubles from every binade, as bit patterns: each reads back to the same bits.
+    std::uint64_t bits = 0x9e3779b97f4a7c15ULL;
+    for (int k = 0; k < 20000; ++k)
+    {
+        bits = bits * 6364136223846793005ULL + 1442695040888963407ULL;
+        double v;
+        std::memcpy(&v, &bits, sizeof v);
+        if (!std::isfinite(v))
+            continue;
+        const std::string text = JsonWriter::number(v);
+        REQUIRE(std::strtod(text.c_str(), nullptr) == v);
+    }
 }
 
 TEST_CASE("strings stay valid JSON whatever their bytes", "[json][hostile]")
