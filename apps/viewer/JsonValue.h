@@ -9,8 +9,8 @@
 namespace ompl_formation::apps
 {
     /** \brief A parsed JSON document, for ViewerPage to read result files and write the parts the page
-        needs. Scalars keep their source text (numbers are written back exactly as read), so the parsed
-        text must outlive the value. Objects keep their members' order. */
+        needs. Scalars keep their source text (numbers are written back exactly as read), and so do arrays of
+        scalars, so the parsed text must outlive the value. Objects keep their members' order. */
     class JsonValue
     {
       public:
@@ -44,7 +44,7 @@ namespace ompl_formation::apps
         void erase(std::string_view key);
 
         /** \brief The elements of an array (empty otherwise). */
-        std::vector<JsonValue> &elements() { return elements_; }
+        std::vector<JsonValue> &elements();
 
         /** \brief The value of a string without escapes, or "" (strings with escapes are returned as written,
             without the quotes). */
@@ -57,7 +57,10 @@ namespace ompl_formation::apps
         class Parser;
 
         Type type_{Type::Null};
-        std::string_view text_;  // a scalar's source text (strings with their quotes)
+        // A scalar's source text (strings with their quotes), or a packed array's: one whose elements are
+        // all numbers, booleans or nulls (most of a result file) is kept as its text until elements() asks.
+        std::string_view text_;
+        bool packed_{false};
         std::vector<JsonValue> elements_;
         std::vector<std::pair<std::string_view, JsonValue>> members_;  // keys with their quotes
     };

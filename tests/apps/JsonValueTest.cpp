@@ -52,3 +52,24 @@ TEST_CASE("JsonValue names the file and byte of an error", "[JsonValue]")
     CHECK(error("[1 2]") == "f.json: invalid JSON at byte 3: expected ',' or a closing bracket");
     CHECK(error("{1: 2}") == "f.json: invalid JSON at byte 1: expected '\"'");
 }
+
+TEST_CASE("JsonValue keeps arrays of scalars as text and unpacks them when asked", "[JsonValue]")
+{
+    const std::string text =
+        "{\"m\": [ [1.5, 2 ],\n [ -3e-2 , null, true ] ], \"s\": [1, \"x\"], \"e\": [ ]}";
+    JsonValue v = JsonValue::parse(text, "test");
+    std::string out;
+    v.write(out);
+    CHECK(out == "{\"m\":[[1.5,2],[-3e-2,null,true]],\"s\":[1,\"x\"],\"e\":[]}");
+    std::vector<JsonValue> &rows = v.find("m")->elements();
+    REQUIRE(rows.size() == 2);
+    std::vector<JsonValue> &second = rows[1].elements();
+    REQUIRE(second.size() == 3);
+    CHECK(second[0].type() == JsonValue::Type::Number);
+    CHECK(second[1].type() == JsonValue::Type::Null);
+    CHECK(second[2].type() == JsonValue::Type::Boolean);
+    out.clear();
+    v.write(out);  // the same text once unpacked
+    CHECK(out == "{\"m\":[[1.5,2],[-3e-2,null,true]],\"s\":[1,\"x\"],\"e\":[]}");
+    CHECK(v.find("s")->elements().size() == 2);
+}

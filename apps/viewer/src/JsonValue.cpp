@@ -1,6 +1,7 @@
 #include "viewer/JsonValue.h"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 namespace ompl_formation::apps
@@ -9,7 +10,11 @@ namespace ompl_formation::apps
     class JsonValue::Parser
     {
       public:
-        Parser(std::string_view text, const std::string &what) : text_(text), what_(what) {}
+        /** \a pack: keep arrays of scalars as their text (packed JsonValue). */
+        Parser(std::string_view text, const std::string &what, bool pack = true)
+            : text_(text), what_(what), pack_(pack)
+        {
+        }
 
         JsonValue document()
         {
@@ -64,6 +69,49 @@ namespace ompl_formation::apps
             return text_.substr(start, at_ - start);
         }
 
+        /** A number, boolean or null at the cursor, stepped over; nullopt (cursor kept) if there is none. */
+        std::optional<Type> scalar()
+        {
+            for (const std::string_view word : {"null", "true", "false"})
+                if (text_.substr(at_, word.size()) == word)
+                {
+                    at_ += word.size();
+                    return word == "null" ? Type::Null : Type::Boolean;
+                }
+            const std::size_t start = at_;
+            while (at_ < text_.size() &&
+                   std::string_view("+-0123456789.eE").find(text_[at_]) != std::string_view::npos)
+                ++at_;
+            return at_ > start ? std::optional<Type>(Type::Number) : std::nullopt;
+        }
+
+        /** The text of a non-empty array of scalars at the cursor, stepped over; nullopt (cursor kept)
+            for any other value, which the general rule then parses (and reports, if it is wrong). */
+        std::optional<std::string_view> scalarArray()
+        {
+            const std::size_t start = at_;
+            for (++at_;;)
+            {
+                space();
+                if (!scalar())
+                    break;
+                space();
+                if (at_ < text_.size() && text_[at_] == ',')
+                {
+                    ++at_;
+                    continue;
+                }
+                if (at_ < text_.size() && text_[at_] == ']')
+                {
+                    ++at_;
+                    return text_.substr(start, at_ - start);
+                }
+                break;
+            }
+            at_ = start;
+            return std::nullopt;
+        }
+
         JsonValue value(int depth)
         {
             if (depth > 256)
@@ -71,6 +119,14 @@ namespace ompl_formation::apps
             JsonValue v;
             const char c = peek();
             const std::size_t start = at_;
+            if (c == '[' && pack_)
+                if (const std::optional<std::string_view> text = scalarArray())
+                {
+                    v.type_ = Type::Array;
+                    v.packed_ = true;
+                    v.text_ = *text;
+                    return v;
+                }
             if (c == '{' || c == '[')
             {
                 const bool object = c == '{';
@@ -106,32 +162,35 @@ namespace ompl_formation::apps
                 v.text_ = stringText();
                 return v;
             }
-            for (const std::string_view word : {"null", "true", "false"})
-                if (text_.substr(at_, word.size()) == word)
-                {
-                    at_ += word.size();
-                    v.type_ = word == "null" ? Type::Null : Type::Boolean;
-                    v.text_ = word;
-                    return v;
-                }
-            while (at_ < text_.size() &&
-                   std::string_view("+-0123456789.eE").find(text_[at_]) != std::string_view::npos)
-                ++at_;
-            if (at_ == start)
+            const std::optional<Type> type = scalar();
+            if (!type)
                 fail("expected a value");
-            v.type_ = Type::Number;
+            v.type_ = *type;
             v.text_ = text_.substr(start, at_ - start);
             return v;
         }
 
         std::string_view text_;
         const std::string &what_;
+        bool pack_;
         std::size_t at_{0};
     };
 
     JsonValue JsonValue::parse(std::string_view text, const std::string &what)
     {
         return Parser(text, what).document();
+    }
+
+    std::vector<JsonValue> &JsonValue::elements()
+    {
+        if (packed_)
+        {
+            // The text was checked when it was packed.
+            elements_ = Parser(text_, "a packed array", false).document().elements_;
+            packed_ = false;
+            text_ = {};
+        }
+        return elements_;
     }
 
     const JsonValue *JsonValue::find(std::string_view key) const
@@ -162,6 +221,14 @@ namespace ompl_formation::apps
         switch (type_)
         {
             case Type::Array:
+                if (packed_)
+                {
+                    // Only numbers and literals inside: every blank is between tokens.
+                    for (const char c : text_)
+                        if (c != ' ' && c != '\n' && c != '\r' && c != '\t')
+                            out += c;
+                    break;
+                }
                 out += '[';
                 for (std::size_t k = 0; k < elements_.size(); ++k)
                 {

@@ -22,27 +22,31 @@ namespace ompl_formation::apps
     {
         std::string readText(const fs::path &file)
         {
-            std::ifstream in(file, std::ios::binary);
+            std::ifstream in(file, std::ios::binary | std::ios::ate);
             if (!in)
                 throw std::runtime_error("cannot read " + file.string());
-            std::ostringstream text;
-            text << in.rdbuf();
-            return text.str();
+            // Read at its size in one go: a stream buffer would copy a 200 MB trajectory.json twice.
+            const std::streamoff size = in.tellg();
+            if (size < 0)
+                throw std::runtime_error("cannot read " + file.string() + ": not a regular file");
+            std::string text(static_cast<std::size_t>(size), '\0');
+            in.seekg(0);
+            if (!in.read(text.data(), static_cast<std::streamsize>(text.size())))
+                throw std::runtime_error("cannot read " + file.string());
+            return text;
         }
 
-        /** \a json with every '<' written as \u003c, so that no "</script>" or "<!--" can end or confuse the
-            script element holding it ('<' only occurs inside JSON strings, where the escape is the same
-            character). */
-        std::string scriptSafe(const std::string &json)
+        /** Appends \a json to \a out with every '<' written as \u003c, so that no "</script>" or "<!--" can
+           end or confuse the script element holding it ('<' only occurs inside JSON strings, where the escape
+            is the same character). */
+        void appendScriptSafe(std::string &out, std::string_view json)
         {
-            std::string out;
-            out.reserve(json.size());
+            out.reserve(out.size() + json.size());
             for (const char c : json)
                 if (c == '<')
                     out += "\\u003c";
                 else
                     out += c;
-            return out;
         }
 
         /** Drops from trajectory.json what the page does not draw and can recompute (docs/viewer.md): the
@@ -189,14 +193,18 @@ namespace ompl_formation::apps
                 slim(json);
             std::string compact;
             json.write(compact);
-            data += scriptSafe(compact);
+            appendScriptSafe(data, compact);
         }
         if (!haveMotion)
             throw std::runtime_error("no trajectory.json or path.json in " + resultDir);
         if (!fs::exists(dir / "summary.json"))
             notes.push_back("no summary.json in " + resultDir);
         const std::string geometry = scene(scenarioFile, scenarioName, notes);
-        data += ",\n\"scene\": " + (geometry.empty() ? std::string("null") : scriptSafe(geometry));
+        data += ",\n\"scene\": ";
+        if (geometry.empty())
+            data += "null";
+        else
+            appendScriptSafe(data, geometry);
         std::ostringstream noteList;
         {
             JsonWriter json(noteList);
@@ -205,7 +213,9 @@ namespace ompl_formation::apps
                 json.value(n);
             json.endArray();
         }
-        data += ",\n\"notes\": " + scriptSafe(noteList.str()) + "}";
+        data += ",\n\"notes\": ";
+        appendScriptSafe(data, noteList.str());
+        data += "}";
 
         const fs::path templates(templateDir_), three(threeDir_);
         const fs::path pageFile = templates / "view.html";
