@@ -21,6 +21,7 @@ formation_add_module(smoothing
   src/IpoptSmoothingNlp.cpp
   src/StepInputs.cpp
   src/SmoothingCost.cpp
+  src/SmoothingResult.cpp
   src/SmoothingOutcome.cpp
   src/TimeParameterization.cpp
   src/Trajectory.cpp

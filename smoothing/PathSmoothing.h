@@ -106,10 +106,6 @@ namespace ompl_formation
         /** Replaces an unverified \a result by \a path flown on its direct motions when that passes. */
         void fallBackToPlan(const ompl::geometric::PathGeometric &path,
                             const TimeParameterization &parameterization, SmoothingResult &result) const;
-        /** Makes \a trajectory, whose check is \a check, what \a result returns (cost, margins, feasibility).
-         */
-        static void returnTrajectory(Trajectory trajectory, TrajectoryVerification check,
-                                     SmoothingResult &result);
 
         const FormationSetup &setup_;
         Options options_;

@@ -44,6 +44,11 @@ namespace ompl_formation
         bool feasible{false};
         /** \brief "" when the optimizer's trajectory is returned; otherwise why, and what was returned. */
         std::string fallback;
+
+        /** \brief Makes \a returned, checked by \a check, the returned trajectory: sets trajectory,
+            verification, costAfter (under cost), minMarginFine, maxDynamicsResidual and feasible (the check
+            passed within \a tolerance, TrajectoryVerification::ok). */
+        void setReturned(Trajectory returned, TrajectoryVerification check, double tolerance);
     };
 }  // namespace ompl_formation
 

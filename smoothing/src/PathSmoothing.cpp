@@ -67,7 +67,7 @@ namespace ompl_formation
             result.costBefore = SmoothingCost::evaluate(initial, options_.cost);
             result.costLowerBound = SmoothingCost::lowerBound(initial, options_.cost);
             result.initialVerification = TrajectoryVerifier(setup_).verify(initial);
-            returnTrajectory(initial, result.initialVerification, result);
+            result.setReturned(initial, result.initialVerification, Smoother::defaultAcceptanceTolerance);
             result.status = none;
             result.outcome = SmoothingOutcome::NotRun;
             result.smoothingTimeS =
@@ -126,18 +126,7 @@ namespace ompl_formation
         why << (result.fallback.empty() ? "" : "; ") << "the plan on its direct motions (" << plan.numSteps()
             << " steps of " << plan.timeStep() << " s) passes verification: returned it";
         result.fallback += why.str();
-        returnTrajectory(std::move(plan), std::move(check), result);
-    }
-
-    void PathSmoothing::returnTrajectory(Trajectory trajectory, TrajectoryVerification check,
-                                         SmoothingResult &result)
-    {
-        result.costAfter = SmoothingCost::evaluate(trajectory, result.cost);
-        result.trajectory = std::move(trajectory);
-        result.verification = std::move(check);
-        result.minMarginFine = result.verification.minMarginFine;
-        result.maxDynamicsResidual = result.verification.maxDynamicsResidual;
-        result.feasible = result.verification.ok(Smoother::defaultAcceptanceTolerance);
+        result.setReturned(std::move(plan), std::move(check), Smoother::defaultAcceptanceTolerance);
     }
 
     void PathSmoothing::summarize(JsonWriter &json) const

@@ -115,10 +115,7 @@ namespace ompl_formation
                     << "); its last iterate passes verification and costs no more: returned it";
             result.fallback = why.str();
             if (useCandidate)
-            {
-                result.trajectory = std::move(candidate->trajectory);
-                result.verification = *check;
-            }
+                result.setReturned(std::move(candidate->trajectory), std::move(*check), tolerance_);
         }
         else
         {
@@ -127,16 +124,9 @@ namespace ompl_formation
             result.fallback = failure + "; returned the initial trajectory";
         }
         if (!useCandidate)
-        {
-            result.trajectory = initial;
-            result.verification = result.initialVerification;
-        }
+            result.setReturned(initial, result.initialVerification, tolerance_);
         if (!retries.empty())
             result.fallback = retries + (result.fallback.empty() ? "" : "; ") + result.fallback;
-        result.costAfter = SmoothingCost::evaluate(result.trajectory, cost_);
-        result.minMarginFine = result.verification.minMarginFine;
-        result.maxDynamicsResidual = result.verification.maxDynamicsResidual;
-        result.feasible = result.verification.ok(tolerance_);
         result.smoothingTimeS =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         return result;
