@@ -33,12 +33,17 @@ namespace ompl_formation
         set, being independent, has at most as many rows as coordinates); a crowd's dense factor adds
         at most getFactorLimit()^2 doubles.
 
-        A block of up to getDenseLimit() rows adds one constraint per change, the textbook method; a
-        larger block (a crowd) adds at once the most violated constraints that share no coordinate,
-        drops those that could not move, and falls back to one at a time where that does not lower
-        the dual objective; its passive set is kept in one GramCholesky factor updated in place
-        per change (up to getFactorLimit() rows), beyond that its groups are factorized sparse
-        (Eigen's SimplicialLDLT) at every change. The termination condition is polled before every
+        A block of up to getDenseLimit() rows adds one constraint per change, the textbook method. A
+        larger block (a crowd) first tries block principal pivoting from the warm start's passive
+        set (up to getPivotLimit() solves, each exchanging every row on the wrong side of the
+        complementarity conditions, while their count falls; then once more from the best guess with
+        only entering rows that share no coordinate): its answer, when it ends optimal, is the
+        active-set method's (the same conditions, the same tolerance), and is confirmed by the
+        loop's own test. Otherwise the active-set loop starts from the warm start: it adds at once the most
+       violated constraints that share no coordinate, drops those that could not move, and falls back to one
+       at a time where that does not lower the dual objective; its passive set is kept in one GramCholesky
+       factor updated in place per change (up to getFactorLimit() rows), beyond that its groups are factorized
+       sparse (Eigen's SimplicialLDLT) at every change. The termination condition is polled before every
         change. */
     class PolytopeProjection
     {
@@ -77,6 +82,13 @@ namespace ompl_formation
         /** \brief See setSparseChanges(). */
         std::size_t getSparseChanges() const { return sparseChanges_; }
 
+        /** \brief Most rounds of block principal pivoting (each one passive-set solve, exchanging
+            every row on the wrong side at once) on a block above the dense limit before its
+            active-set loop takes over (default 30; 0: the active-set loop alone). */
+        void setPivotLimit(unsigned int rounds) { pivotLimit_ = rounds; }
+        /** \brief See setPivotLimit(). */
+        unsigned int getPivotLimit() const { return pivotLimit_; }
+
         /** \brief Projects \a p onto the intersection of \a halfSpaces into \a y; returns the number of
             active-set changes. An empty intersection gives the least-squares compromise of the
             active rows; callers re-check what they use.
@@ -96,6 +108,10 @@ namespace ompl_formation
 
         /** \brief Rows of the largest block of the last project(). */
         std::size_t getLargestBlock() const { return largestBlock_; }
+
+        /** \brief Passive-set solves (minimizers of the dual on a subset of the rows) of the last
+            project(): the cost that the active-set changes bring. */
+        std::size_t getSolveCount() const { return solves_; }
 
         /** \brief Entries of the rows stored by the last project(): its memory is linear in them
             (A A^T is never formed; a passive set's A_P A_P^T is, group by group). */
@@ -133,6 +149,21 @@ namespace ompl_formation
         unsigned int solveBlock(const Block &block, double regularization, double scale,
                                 Eigen::VectorXd &lambda, const ompl::base::PlannerTerminationCondition *ptc);
 
+        /** \brief How pivotBlocks() ended: lambda optimal (the minimizer on its passive set, no row
+            to enter), stopped by the termination condition, or neither (round limit). */
+        enum class PivotEnd
+        {
+            optimal,
+            stopped,
+            unfinished
+        };
+
+        /** \brief Block principal pivoting on one block from the passive set \a passive (the warm
+            start's): lambda and passive are written only when optimal. */
+        PivotEnd pivotBlocks(const Block &block, double regularization, double scale, Eigen::VectorXd &lambda,
+                             std::vector<bool> &passive, unsigned int &changes,
+                             const ompl::base::PlannerTerminationCondition *ptc);
+
         /** \brief z = the minimizer on the \a passive rows (0 elsewhere), group by group of rows that
             share coordinates, each group's A_P A_P^T accumulated per coordinate. */
         void solvePassive(const Block &block, const std::vector<bool> &passive, double regularization,
@@ -146,6 +177,13 @@ namespace ompl_formation
         double tolerance_{1e-12};
         std::size_t factorLimit_{2048};
         std::size_t sparseChanges_{64};
+        unsigned int pivotLimit_{30};
+        /** \brief pivotBlocks()'s scratch: the guessed passive set, its minimizer, the products and
+            the rows on the wrong side. */
+        std::vector<bool> trialPassive_;
+        Eigen::VectorXd trialZ_, trialU_, trialH_, bestGradient_;
+        std::vector<std::size_t> wrong_, bestWrong_;
+        std::vector<bool> blocked_, bestSide_;
         bool useFactor_{false}, useSparse_{false};
         SparseGramFactor sparse_;
         Eigen::VectorXd negatedC_;
@@ -154,7 +192,7 @@ namespace ompl_formation
         std::vector<std::size_t> factorRows_, positionOf_;
         Eigen::MatrixXd cross_, gram_;
         unsigned int denseLimit_{96};
-        std::size_t blockCount_{0}, largestBlock_{0};
+        std::size_t blockCount_{0}, largestBlock_{0}, solves_{0};
         std::vector<Block> blocks_;
         Groups groups_;
         std::vector<std::size_t> groupOf_, localOf_, touched_;

@@ -22,7 +22,8 @@ namespace ompl_formation
         [G_BB C; C^T F] [z_B; v] = [r_B; r_U; 0] with C = [G_BU, E_D] (E_D: the unit columns of D,
         whose multipliers in v force z_D = 0) and F = [G_UU 0; 0 0]; with W = L^-1 P C (L L^T =
         P G_BB P^T), v solves the c x c system (F - W^T W) v = [r_U; 0] - W^T L^-1 P r_B. A solve
-        costs two sparse triangular solves and O(|B| c + c^3), a change one sparse triangular solve,
+        costs one sparse triangular solve and O(|B| c + c^3) (L^-1 P r_B is kept while the base and
+        r are the same, as in an active-set method), a change one sparse triangular solve,
         against O(p^2) for a dense factor updated in place (GramCholesky): issue 19's crowd keeps
         800-1100 passive rows whose Gram matrix is sparse (a collision row touches two spacecraft).
         Beyond getChangeLimit() changes the base becomes the current set and is factorized again.
@@ -136,6 +137,10 @@ namespace ompl_formation
         Eigen::MatrixXd w_, s_;
         Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
         bool luCurrent_{false};
+        /** \brief The base's entries of the last solve's right-hand side and L^-1 P of them, valid
+            until the base is refactorized. */
+        Eigen::VectorXd baseRhs_, forwardRhs_;
+        bool forwardCurrent_{false};
         /** \brief Scratch: a row scattered over the coordinates, vectors over the base, triplets. */
         Eigen::VectorXd scatter_, column_, y_, t_, v_, u_;
         std::vector<Eigen::Triplet<double>> triplets_;

@@ -98,6 +98,7 @@ namespace ompl_formation
         // H_PP = A_P A_P^T per coordinate (memory: the products of passive rows that share a
         // coordinate); work proportional to the passive rows' entries, not the block's.
         const std::size_t s = block.rows.size();
+        ++solves_;
         if (useSparse_)
         {
             if (sparse_.update(passive) && sparse_.solve(negatedC_, z))
@@ -303,6 +304,99 @@ namespace ompl_formation
         return true;
     }
 
+    PolytopeProjection::PivotEnd PolytopeProjection::pivotBlocks(
+        const Block &block, double regularization, double scale, Eigen::VectorXd &lambda,
+        std::vector<bool> &passive, unsigned int &changes, const ompl::base::PlannerTerminationCondition *ptc)
+    {
+        // Block principal pivoting (Judice and Pires; Kim and Park for non-negative least squares)
+        // on the complementarity conditions of the dual, G lambda + c = mu, lambda >= 0, mu >= 0,
+        // lambda^T mu = 0 (G = A A^T + regularization I): from a guess F of the passive set,
+        // lambda_F solves G_FF lambda_F = -c_F (0 elsewhere), mu = G lambda + c off F, and every
+        // row on the wrong side (lambda_k <= 0 in F, mu_k below the active-set loop's -threshold off
+        // F) changes sides at once, as long as their count falls; when it does not, the active-set
+        // loop takes over from the warm start (which ends for any G; pivoting alone may cycle).
+        const std::size_t m = block.rows.size();
+        const double threshold = tolerance_ * scale;
+        std::vector<bool> &side = trialPassive_;
+        side = passive;
+        std::size_t fewest = m + 1;
+        bool restricted = false;
+        for (unsigned int round = 0; round < pivotLimit_; ++round)
+        {
+            if (ptc != nullptr && (*ptc)())
+                return PivotEnd::stopped;
+            solvePassive(block, side, regularization, trialZ_);
+            block.hessianTimes(trialZ_, trialU_, trialH_);
+            wrong_.clear();
+            for (std::size_t k = 0; k < m; ++k)
+            {
+                const Eigen::Index i = static_cast<Eigen::Index>(k);
+                if (side[k] ? !(trialZ_[i] > 0.0) : trialH_[i] + block.c[i] < -threshold)
+                    wrong_.push_back(k);
+            }
+            if (wrong_.empty())
+            {
+                passive = side;
+                lambda = trialZ_;
+                return PivotEnd::optimal;
+            }
+            if (wrong_.size() < fewest)
+            {
+                fewest = wrong_.size();
+                bestSide_ = side;
+                bestWrong_ = wrong_;
+                bestGradient_ = trialH_ + block.c;
+            }
+            else if (restricted)
+                break;
+            else
+            {
+                // Back to the best guess, from now on entering only rows that share no coordinate
+                // with another entering one, most violated first: rows of different spacecraft
+                // cannot be dependent among themselves, and many entering at once in a crowd are.
+                restricted = true;
+                side = bestSide_;
+                wrong_ = bestWrong_;
+            }
+            if (restricted)
+            {
+                blocked_.assign(block.coordinates, false);
+                std::size_t kept = 0;
+                for (const std::size_t k : wrong_)
+                    if (side[k])
+                        wrong_[kept++] = k;
+                const std::size_t releasing = kept;
+                for (const std::size_t k : bestWrong_)
+                    if (!side[k])
+                        wrong_[kept++] = k;
+                wrong_.resize(kept);
+                const auto gradient = [&](std::size_t k)
+                { return bestGradient_[static_cast<Eigen::Index>(k)]; };
+                std::sort(wrong_.begin() + static_cast<std::ptrdiff_t>(releasing), wrong_.end(),
+                          [&](std::size_t a, std::size_t b)
+                          { return gradient(a) < gradient(b) || (gradient(a) == gradient(b) && a < b); });
+                kept = releasing;
+                for (std::size_t i = releasing; i < wrong_.size(); ++i)
+                {
+                    const std::size_t k = wrong_[i];
+                    bool free = true;
+                    for (std::size_t e = block.rowStart[k]; e < block.rowStart[k + 1] && free; ++e)
+                        free = !blocked_[block.rowEntries[e].index];
+                    if (!free)
+                        continue;
+                    for (std::size_t e = block.rowStart[k]; e < block.rowStart[k + 1]; ++e)
+                        blocked_[block.rowEntries[e].index] = true;
+                    wrong_[kept++] = k;
+                }
+                wrong_.resize(kept);
+            }
+            for (const std::size_t k : wrong_)
+                side[k] = !side[k];
+            changes += static_cast<unsigned int>(wrong_.size());
+        }
+        return PivotEnd::unfinished;
+    }
+
     unsigned int PolytopeProjection::solveBlock(const Block &block, double regularization, double scale,
                                                 Eigen::VectorXd &lambda,
                                                 const ompl::base::PlannerTerminationCondition *ptc)
@@ -327,8 +421,16 @@ namespace ompl_formation
         std::vector<bool> passive(m, false);
         for (std::size_t k = 0; k < m; ++k)
             passive[k] = lambda[static_cast<Eigen::Index>(k)] > 0.0;
-        bool warm = lambda.maxCoeff() > 0.0;
         unsigned int changes = 0;
+        // A crowd: block principal pivoting first, each solve changing the passive set by as many
+        // rows as are on the wrong side; the active-set loop below then only confirms its answer
+        // (one product, no solve), or finishes from the warm start where pivoting did not end.
+        const PivotEnd pivot = batch && pivotLimit_ > 0
+                                   ? pivotBlocks(block, regularization, scale, lambda, passive, changes, ptc)
+                                   : PivotEnd::unfinished;
+        if (pivot == PivotEnd::stopped)
+            return changes;
+        bool warm = pivot != PivotEnd::optimal && lambda.maxCoeff() > 0.0;
         const unsigned int maxChanges = 10 * static_cast<unsigned int>(m) + 10;
         Eigen::VectorXd z, hl, u, w;
         std::vector<std::size_t> entering;
@@ -481,6 +583,7 @@ namespace ompl_formation
         const std::size_t m = halfSpaces.size();
         y = p;
         blockCount_ = largestBlock_ = 0;
+        solves_ = 0;
         if (m == 0)
             return 0;
         // Rows that share a coordinate are in one block; A A^T is zero between blocks.

@@ -124,6 +124,7 @@ namespace ompl_formation
         u_.setZero(static_cast<Eigen::Index>(coordinateCount_));
         valid_ = false;
         luCurrent_ = false;
+        forwardCurrent_ = false;
         factorizations_ = 0;
     }
 
@@ -187,6 +188,7 @@ namespace ompl_formation
         for (std::size_t i = 0; i < base_.size(); ++i)
             basePosition_[base_[i]] = i;
         luCurrent_ = false;
+        forwardCurrent_ = false;
         valid_ = false;
         ++factorizations_;
         const Eigen::Index nb = static_cast<Eigen::Index>(base_.size());
@@ -365,11 +367,22 @@ namespace ompl_formation
             return false;
         const Eigen::Index nb = static_cast<Eigen::Index>(base_.size());
         const Eigen::Index c = static_cast<Eigen::Index>(changes_.size());
-        y_.resize(nb);
-        for (Eigen::Index i = 0; i < nb; ++i)
-            y_[i] = rhs[static_cast<Eigen::Index>(base_[static_cast<std::size_t>(i)])];
-        if (nb > 0)
-            forward(y_);
+        // L^-1 P rhs_B: the same while the base and rhs are (an active-set method solves with one
+        // right-hand side on every passive set), so kept from the last solve on this base.
+        bool same = forwardCurrent_;
+        for (Eigen::Index i = 0; i < nb && same; ++i)
+            same = baseRhs_[i] == rhs[static_cast<Eigen::Index>(base_[static_cast<std::size_t>(i)])];
+        if (!same)
+        {
+            baseRhs_.resize(nb);
+            for (Eigen::Index i = 0; i < nb; ++i)
+                baseRhs_[i] = rhs[static_cast<Eigen::Index>(base_[static_cast<std::size_t>(i)])];
+            forwardRhs_ = baseRhs_;
+            if (nb > 0)
+                forward(forwardRhs_);
+            forwardCurrent_ = true;
+        }
+        y_ = forwardRhs_;
         if (c > 0)
         {
             t_.resize(c);

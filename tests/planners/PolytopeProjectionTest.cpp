@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <limits>
+
 using ompl_formation::PolytopeProjection;
 
 TEST_CASE("no half-space: the point itself", "[projection]")
@@ -224,4 +226,123 @@ TEST_CASE("the termination condition stops the projection between changes", "[pr
     Eigen::VectorXd y2;
     unstopped.project(p, hs, y2, nullptr, &never);
     CHECK(rounds > 2u);
+}
+
+namespace
+{
+    /** min_k a_k^T y - b_k: feasible when >= 0. */
+    double smallestSlack(const std::vector<PolytopeProjection::HalfSpace> &hs, const Eigen::VectorXd &y)
+    {
+        double slack = std::numeric_limits<double>::infinity();
+        for (const auto &h : hs)
+        {
+            double ay = 0.0;
+            for (const auto &e : h.a)
+                ay += e.value * y[static_cast<Eigen::Index>(e.index)];
+            slack = std::min(slack, ay - h.b);
+        }
+        return slack;
+    }
+
+    /** A swarm-like state: spacecraft on a jittered lattice of \a side^3 sites (spacing 1, 3
+        coordinates each), a collision row for every pair closer than 2 (the unit direction from j
+        to i on i, its negative on j, keeping them R = 0.9 apart: a^T y >= R - distance, 0
+        feasible), and the point p that contracts the crowd toward its centre by \a squeeze (the
+        step of a swap through the middle). */
+    std::vector<PolytopeProjection::HalfSpace> packed(int side, double squeeze, unsigned int seed,
+                                                      Eigen::VectorXd &p)
+    {
+        std::srand(seed);
+        std::vector<Eigen::Vector3d> at;
+        for (int x = 0; x < side; ++x)
+            for (int y = 0; y < side; ++y)
+                for (int z = 0; z < side; ++z)
+                    at.push_back(Eigen::Vector3d(x, y, z) + 0.05 * Eigen::Vector3d::Random());
+        const Eigen::Vector3d centre = Eigen::Vector3d::Constant(0.5 * (side - 1));
+        p.resize(static_cast<Eigen::Index>(3 * at.size()));
+        for (std::size_t i = 0; i < at.size(); ++i)
+            p.segment<3>(static_cast<Eigen::Index>(3 * i)) =
+                squeeze * (centre - at[i]) + 0.1 * Eigen::Vector3d::Random();
+        std::vector<PolytopeProjection::HalfSpace> hs;
+        for (std::size_t i = 0; i < at.size(); ++i)
+            for (std::size_t j = i + 1; j < at.size(); ++j)
+            {
+                const Eigen::Vector3d d = at[i] - at[j];
+                if (d.norm() >= 2.0)
+                    continue;
+                const Eigen::Vector3d u = d.normalized();
+                PolytopeProjection::HalfSpace h;
+                for (std::size_t k = 0; k < 3; ++k)
+                {
+                    h.a.push_back({3 * i + k, u[static_cast<Eigen::Index>(k)]});
+                    h.a.push_back({3 * j + k, -u[static_cast<Eigen::Index>(k)]});
+                }
+                h.b = 0.9 - d.norm();
+                hs.push_back(h);
+            }
+        return hs;
+    }
+}  // namespace
+
+TEST_CASE(
+    "block pivoting gives the projection of one change at a time, on swarm states and random "
+    "crowds, cold and warm",
+    "[projection]")
+{
+    // A 6 x 6 x 6 crowd squeezed by 10%, 20% and 40% (a few hundred to over a thousand rows), and
+    // random chains, each solved by the crowd path with block pivoting, by the same path without
+    // it, and by the textbook method (one constraint per change, dense factors); then a step later
+    // (p moved a little), warm-started from the first multipliers as a branch's next step is.
+    for (int trial = 0; trial < 6; ++trial)
+    {
+        Eigen::VectorXd p;
+        const auto hs = trial < 3 ? packed(6, 0.1 * (1 << trial), 30 + trial, p)
+                                  : chains(2, 300, 40 + static_cast<unsigned int>(trial), p);
+        PolytopeProjection pivoting, alone, textbook;
+        pivoting.setDenseLimit(16);
+        alone.setDenseLimit(16);
+        alone.setPivotLimit(0);
+        textbook.setDenseLimit(100000);
+        Eigen::VectorXd y0, y1, y2, l0, l1, l2;
+        textbook.project(p, hs, y0, &l0);
+        alone.project(p, hs, y1, &l1);
+        pivoting.project(p, hs, y2, &l2);
+        CHECK(pivoting.getLargestBlock() > 16u);
+        CHECK((y1 - y0).lpNorm<Eigen::Infinity>() < 1e-9);
+        CHECK((y2 - y0).lpNorm<Eigen::Infinity>() < 1e-9);
+        CHECK(l2.minCoeff() >= 0.0);
+        CHECK(smallestSlack(hs, y2) >= -1e-9);
+        // The next step: the same rows, p moved by up to 5% of its size.
+        const Eigen::VectorXd q = p + 0.05 * p.cwiseAbs().maxCoeff() * Eigen::VectorXd::Random(p.size());
+        Eigen::VectorXd z0, z1, z2, m1 = l1, m2 = l2;
+        textbook.project(q, hs, z0);
+        alone.project(q, hs, z1, &m1);
+        pivoting.project(q, hs, z2, &m2);
+        CHECK((z1 - z0).lpNorm<Eigen::Infinity>() < 1e-9);
+        CHECK((z2 - z0).lpNorm<Eigen::Infinity>() < 1e-9);
+    }
+}
+
+TEST_CASE("block pivoting needs fewer passive-set solves than one change at a time on a squeezed crowd",
+          "[projection]")
+{
+    // The crowd squeezed by 10%, cold and then warm-started a step later: the active-set loop adds
+    // rows in batches that share no spacecraft and releases them one per solve; block pivoting
+    // exchanges every row on the wrong side per solve (12 against 5 solves cold when written).
+    Eigen::VectorXd p, y1, y2, l1, l2;
+    const auto hs = packed(6, 0.1, 30, p);
+    PolytopeProjection pivoting, alone;
+    pivoting.setDenseLimit(16);
+    alone.setDenseLimit(16);
+    alone.setPivotLimit(0);
+    alone.project(p, hs, y1, &l1);
+    pivoting.project(p, hs, y2, &l2);
+    CHECK((y1 - y2).lpNorm<Eigen::Infinity>() < 1e-9);
+    CHECK(pivoting.getSolveCount() < alone.getSolveCount());
+    std::srand(5);
+    const Eigen::VectorXd q = p + 0.05 * p.cwiseAbs().maxCoeff() * Eigen::VectorXd::Random(p.size());
+    alone.project(q, hs, y1, &l1);
+    pivoting.project(q, hs, y2, &l2);
+    CHECK((y1 - y2).lpNorm<Eigen::Infinity>() < 1e-9);
+    CHECK(pivoting.getSolveCount() < alone.getSolveCount());
 }

@@ -260,3 +260,38 @@ TEST_CASE("a crowd's lattice of contacts, factorized supernodal, solves as dense
         REQUIRE(factor.update(passive));
     }
 }
+
+TEST_CASE("solves with the same and with other right-hand sides on one base agree with dense ones",
+          "[sparse_gram]")
+{
+    // L^-1 P rhs_B is kept from one solve to the next on the same base: alternating two right-hand
+    // sides, and one that differs from the first in a single base entry, must each give their own
+    // solution (no stale forward solve), before and after changes join the complement.
+    const SparseRows rows(collisionRows(3));
+    const double eps = 1e-3;
+    SparseGramFactor factor;
+    factor.reset(rows.view(), eps);
+    std::vector<bool> passive(120, false);
+    for (std::size_t k = 0; k < 120; k += 2)
+        passive[k] = true;
+    std::srand(23);
+    const Eigen::VectorXd first = Eigen::VectorXd::Random(120), second = Eigen::VectorXd::Random(120);
+    Eigen::VectorXd third = first;
+    third[4] += 0.5;  // row 4 is in the base
+    Eigen::VectorXd z;
+    for (int round = 0; round < 6; ++round)
+    {
+        if (round > 0)
+            passive[static_cast<std::size_t>(7 * round)] = !passive[static_cast<std::size_t>(7 * round)];
+        REQUIRE(factor.update(passive));
+        for (const Eigen::VectorXd *rhs :
+             std::initializer_list<const Eigen::VectorXd *>{&first, &second, &first, &third, &first})
+        {
+            REQUIRE(factor.solve(*rhs, z));
+            const Eigen::VectorXd expected = denseSolve(rows.dense, eps, passive, *rhs);
+            CHECK((z - expected).lpNorm<Eigen::Infinity>() <=
+                  1e-9 * (1.0 + expected.lpNorm<Eigen::Infinity>()));
+        }
+    }
+    CHECK(factor.factorizations() == 1u);  // five changes, all in the complement
+}
