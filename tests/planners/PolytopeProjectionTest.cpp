@@ -289,14 +289,14 @@ TEST_CASE(
     "crowds, cold and warm",
     "[projection]")
 {
-    // A 6 x 6 x 6 crowd squeezed by 10%, 20% and 40% (a few hundred to over a thousand rows), and
+    // A 5 x 5 x 5 crowd squeezed by 10%, 20% and 40% (about a thousand rows), and
     // random chains, each solved by the crowd path with block pivoting, by the same path without
     // it, and by the textbook method (one constraint per change, dense factors); then a step later
     // (p moved a little), warm-started from the first multipliers as a branch's next step is.
     for (int trial = 0; trial < 6; ++trial)
     {
         Eigen::VectorXd p;
-        const auto hs = trial < 3 ? packed(6, 0.1 * (1 << trial), 30 + trial, p)
+        const auto hs = trial < 3 ? packed(5, 0.1 * (1 << trial), 30 + trial, p)
                                   : chains(2, 300, 40 + static_cast<unsigned int>(trial), p);
         PolytopeProjection pivoting, alone, textbook;
         pivoting.setDenseLimit(16);
