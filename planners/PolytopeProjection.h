@@ -36,14 +36,15 @@ namespace ompl_formation
         A block of up to getDenseLimit() rows adds one constraint per change, the textbook method. A
         larger block (a crowd) first tries block principal pivoting from the warm start's passive
         set (up to getPivotLimit() solves, each exchanging every row on the wrong side of the
-        complementarity conditions, while their count falls; then once more from the best guess with
-        only entering rows that share no coordinate): its answer, when it ends optimal, is the
+        complementarity conditions, while their count falls; then once more from the best guess
+        with only entering rows that share no coordinate): its answer, when it ends optimal, is the
         active-set method's (the same conditions, the same tolerance), and is confirmed by the
-        loop's own test. Otherwise the active-set loop starts from the warm start: it adds at once the most
-       violated constraints that share no coordinate, drops those that could not move, and falls back to one
-       at a time where that does not lower the dual objective; its passive set is kept in one GramCholesky
-       factor updated in place per change (up to getFactorLimit() rows), beyond that its groups are factorized
-       sparse (Eigen's SimplicialLDLT) at every change. The termination condition is polled before every
+        loop's own test. Otherwise the active-set loop starts from the warm start: it adds at once
+        the most violated constraints that share no coordinate, drops those that could not move,
+        and falls back to one at a time where that does not lower the dual objective; its passive
+        set is kept in a SparseGramFactor, or in one GramCholesky factor updated in place per
+        change (up to getFactorLimit() rows), beyond that its groups are factorized sparse (Eigen's
+        SimplicialLDLT) at every change. The termination condition is polled before every
         change. */
     class PolytopeProjection
     {
@@ -150,7 +151,8 @@ namespace ompl_formation
                                 Eigen::VectorXd &lambda, const ompl::base::PlannerTerminationCondition *ptc);
 
         /** \brief How pivotBlocks() ended: lambda optimal (the minimizer on its passive set, no row
-            to enter), stopped by the termination condition, or neither (round limit). */
+            to enter), stopped by the termination condition, or neither (the count of rows on the
+            wrong side stopped falling, or the round limit). */
         enum class PivotEnd
         {
             optimal,
