@@ -15,6 +15,7 @@ import glob
 import json
 import os
 import platform
+import resource
 import subprocess
 import sys
 import tempfile
@@ -33,14 +34,20 @@ def with_dynamics(scenario, model, directory):
 
 
 def run(app, scenario, out, options=()):
-    """formation-plan on scenario (with the extra command-line options) into out; its summary.json, or None."""
+    """formation-plan on scenario (with the extra command-line options) into out; its summary.json, or None.
+    The summary gets "process_cpu_s": the run's user + system CPU time (the load inflates it far less than
+    the wall clock)."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     subprocess.run([app, scenario, *options, "--out", out, "--quiet"], stdout=subprocess.DEVNULL,
                    stderr=subprocess.DEVNULL, check=False)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     try:
         with open(os.path.join(out, "summary.json")) as f:
-            return json.load(f)
+            summary = json.load(f)
     except (OSError, ValueError):
         return None
+    summary["process_cpu_s"] = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return summary
 
 
 def cell(summary, key, digits=4):

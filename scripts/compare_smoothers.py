@@ -3,7 +3,8 @@
 
 For each scenario file it runs formation-plan with the file's own settings once per variant, in
 alternation and from the same planner seed, and prints a Markdown table of the smoothing time, the
-cost, the certified minimum margin, the outcome and whether the trajectory was called feasible. A
+cost, the certified minimum margin, the outcome and whether the trajectory was called feasible, and the
+median CPU time of the whole process (planning included: a variant none gives that part alone). A
 variant is SMOOTHER or SMOOTHER:DYNAMICS (the file's dynamics key replaced), e.g. scp, ipopt and
 ipopt:euler (the smoother as it was before the zoh model, issue 14's speed reference). A variant
 written base/SMOOTHER[:DYNAMICS] runs --baseline-app instead of --app (an older formation-plan, to
@@ -44,9 +45,10 @@ def main():
     header = "| scenario | N |"
     for v in variants:
         name = ":".join(v)
-        header += f" {name} time s | {name} cost | {name} certified margin | {name} outcome | {name} feasible |"
+        header += (f" {name} time s | {name} process CPU s | {name} cost | {name} certified margin "
+                   f"| {name} outcome | {name} feasible |")
     print(header)
-    print("|---|---|" + "---|---|---|---|---|" * len(variants))
+    print("|---|---|" + "---|---|---|---|---|---|" * len(variants))
     for scenario in scenarios:
         name = os.path.splitext(os.path.basename(scenario))[0]
         results = {":".join(v): [] for v in variants}
@@ -68,7 +70,8 @@ def main():
             count = count or cell(last, "num_spacecraft")
             times = [r["smoothing_time_s"] for r in runs if r.get("smoothing_time_s") is not None]
             time = f"{statistics.median(times):.3g}" if times else "-"
-            row += (f" {time} | {cell(last, 'cost_after', 5)} | {cell(last, 'min_margin_certified', 3)} "
+            cpu = f"{statistics.median(r['process_cpu_s'] for r in runs):.3g}" if runs else "-"
+            row += (f" {time} | {cpu} | {cell(last, 'cost_after', 5)} | {cell(last, 'min_margin_certified', 3)} "
                     f"| {cell(last, 'smoother_outcome')} | {cell(last, 'trajectory_feasible')} |")
         print(row.replace(f"| {name} |", f"| {name} | {count} |", 1), flush=True)
 
