@@ -64,10 +64,10 @@ namespace ompl_formation
         {
             const auto start = std::chrono::steady_clock::now();
             result.cost = options_.cost;
-            result.costBefore = SmoothingCost::evaluate(initial, options_.cost);
             result.costLowerBound = SmoothingCost::lowerBound(initial, options_.cost);
             result.initialVerification = TrajectoryVerifier(setup_).verify(initial);
             result.setReturned(initial, result.initialVerification, Smoother::defaultAcceptanceTolerance);
+            result.costBefore = result.costAfter;  // the plan is both the start and the answer
             result.status = none;
             result.outcome = SmoothingOutcome::NotRun;
             result.smoothingTimeS =
